@@ -2,9 +2,9 @@
 
     python benchmarks/bench_drift.py [--repeats 7] [--scenario ionian]
 
-Prints medians over repeats measured in this one run (the machines are shared and noisy), and
-the peak resident memory of a separate process that drifts 1,000,000 particles without
-trajectories.
+Prints medians over repeats measured in this one run (the machines are shared and noisy), the
+peak resident memory of a separate process that drifts 1,000,000 particles without
+trajectories, and the accuracy those speeds come at: touchdown points against solve_ivp.
 """
 
 from __future__ import annotations
@@ -19,8 +19,13 @@ import sys
 import time
 
 import numba
+import numpy as np
+from scipy.integrate import solve_ivp
 
-from subsearch_env import load_scenario, simulate_drift
+from subsearch_env import Scenario, load_scenario, simulate_drift
+from subsearch_env.drift import drift_params, sample_release
+from subsearch_env.drift.dynamics import integrate, rhs
+from subsearch_env.ocean import build_ocean
 
 MEMORY_PROBE = """
 import resource, sys
@@ -32,6 +37,38 @@ result = simulate_drift(scenario, 1_000_000, 0)
 peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 print(before / 1024, peak / 1024, result.wall_s, result.particle_steps)
 """
+
+
+def touchdown_errors(scenario: Scenario, n: int = 12) -> list[float]:
+    """Touchdown-point error against solve_ivp (DOP853, rtol 1e-10) over distance drifted, for
+    n noise-free particles that cannot glide (the deterministic ODE scipy can integrate too)."""
+    quiet = scenario.replace(
+        sea=scenario.sea.replace(seafloor_friction=2.0),
+        uncertainty=scenario.uncertainty.replace(noise_intensity=0.0),
+    )
+    ocean = build_ocean(quiet)
+    params = drift_params(quiet, ocean)
+    state0, forcing = sample_release(quiet, ocean, n, np.random.default_rng(3))
+    final = integrate(state0, forcing, params, seed=0)[0]
+
+    def touch(t: float, y: np.ndarray) -> float:
+        return y[2] - float(ocean.depth_at(y[0], y[1]))
+
+    touch.terminal, touch.direction = True, 1
+    errors = []
+    for i in range(n):
+        sol = solve_ivp(
+            lambda t, y, f=forcing[i : i + 1]: rhs(t, y.reshape(6, 1), f, params).ravel(),
+            (0.0, quiet.integration.max_time_s),
+            state0[i],
+            method="DOP853",
+            rtol=1e-10,
+            atol=1e-9,
+            events=touch,
+        )
+        point = sol.y_events[0][0][:3]
+        errors.append(np.linalg.norm(final[i, :3] - point) / np.linalg.norm(point - state0[i, :3]))
+    return errors
 
 
 def main() -> None:
@@ -76,6 +113,13 @@ def main() -> None:
             resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 0
         ),
     }
+    for dynamics in ("physical", "paper"):
+        sub = scenario.submersible.replace(dynamics=dynamics)
+        errors = touchdown_errors(scenario.replace(submersible=sub))
+        report[f"touchdown_error_vs_solve_ivp_{dynamics}_pct"] = {
+            "median": round(100 * float(np.median(errors)), 4),
+            "max": round(100 * max(errors), 4),
+        }
     report["particle_steps_per_s_median"] = f"{report['particle_steps_per_s_median']} M"
     report["1M_particle_steps_per_s"] = f"{report['1M_particle_steps_per_s']} M"
     print(json.dumps(report, indent=2))

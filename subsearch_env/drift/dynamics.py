@@ -7,13 +7,16 @@ Per axis the equations of motion share one form,
 with a the buoyancy acceleration (z only), c the drag rate and u_c the current (x, y only).
 The paper's mode has a constant c = alpha k / M (linear drag, eqs 9-10 and 17); the physical
 mode linearises quadratic drag, c = alpha rho C_d A |v_rel| / (2 M), with added mass in M.
-:func:`coefficients` evaluates (a, c, u_c); the reference right-hand side (for scipy's
-solve_ivp) and the integrator both call it, so they cannot drift apart.
+:func:`environment` (what the sea does: density, current, weight) and :func:`drag_rates` give
+(a, c, u_c); the reference right-hand side (for scipy's solve_ivp) and the integrator both
+call them, so they cannot drift apart.
 
-The integrator takes trapezoidal (Crank-Nicolson) steps with the coefficients re-evaluated at
-the half step: second order, and unconditionally stable for the stiff drag. Particles are
-independent: one compiled loop runs each from release to rest, in parallel over particles, so
-a particle at rest costs nothing more.
+The integrator takes trapezoidal (Crank-Nicolson) steps with midpoint coefficients: the drag
+rates from the velocity predicted at the midpoint, the environment extrapolated there from the
+last two step starts (one table lookup a step). Second order, and unconditionally stable for
+the stiff drag. Particles are independent; the Monte Carlo steps them LANES at a time so that
+the arithmetic of a step runs in SIMD lanes, a lane taking the next particle when its own
+rests, in parallel over blocks of particles.
 """
 
 from __future__ import annotations
@@ -38,6 +41,7 @@ STEP_GROWTH = 1.3
 KINEMATIC_VISCOSITY_M2PS = 1.35e-6  # seawater near 13 C, the deep Mediterranean
 STATUS_MOVING, STATUS_SEAFLOOR, STATUS_NEUTRAL, STATUS_SURFACED, STATUS_LEFT_GRID = 0, 1, 2, 3, 4
 STATUS_NAMES = ("moving", "seafloor", "neutral", "surfaced", "left_grid")
+NO_HISTORY = (0.0,) * 8  # a free step's environment history (see _free_step): none yet
 
 
 class Constants(NamedTuple):
@@ -104,13 +108,15 @@ FORCING_COLUMNS = (
     "ocean_im",
 )
 
-_jit = numba.njit(cache=True, nogil=True, fastmath=True)
-_inline = numba.njit(cache=True, nogil=True, fastmath=True, inline="always")
+# error_model="numpy": IEEE division, without the branch per division that Python's
+# ZeroDivisionError needs, which would also keep the lane loop from vectorising.
+_jit = numba.njit(cache=True, nogil=True, fastmath=True, error_model="numpy")
+_inline = numba.njit(cache=True, nogil=True, fastmath=True, inline="always", error_model="numpy")
 
 
 @_inline
 def _lerp_index(dz: float, n: int, z: float) -> tuple[int, float]:
-    f = max(z, 0.0) / dz
+    f = max(z, 0.0) * (1.0 / dz)  # a loop-invariant reciprocal: a multiplication a lookup
     k = min(int(f), n - 2)
     return k, min(f - k, 1.0)
 
@@ -128,8 +134,8 @@ def seabed(
     x: float, y: float, depth_m: np.ndarray, c: Constants
 ) -> tuple[float, float, float, bool]:
     """(depth_m, d depth/dx, d depth/dy, inside grid) by bilinear interpolation at (x, y)."""
-    fi = (x - c.grid_x0_m) / c.grid_dx_m
-    fj = (y - c.grid_y0_m) / c.grid_dy_m
+    fi = (x - c.grid_x0_m) * (1.0 / c.grid_dx_m)
+    fj = (y - c.grid_y0_m) * (1.0 / c.grid_dy_m)
     n_x, n_y = depth_m.shape
     if not (0.0 <= fi <= n_x - 1.0 and 0.0 <= fj <= n_y - 1.0):
         return 0.0, 0.0, 0.0, False
@@ -145,28 +151,6 @@ def seabed(
     ddx = ((1 - s) * (d10 - d00) + s * (d11 - d01)) / c.grid_dx_m
     ddy = ((1 - t) * (d01 - d00) + t * (d11 - d10)) / c.grid_dy_m
     return depth, ddx, ddy, True
-
-
-@_inline
-def _current(
-    z: float, seabed_m: float, fp: tuple, currents: np.ndarray, c: Constants
-) -> tuple[float, float]:
-    """The total current v_c(z) of eq 2 felt by a particle with forcing ``fp``, (north, east)."""
-    wind_shape = max(0.0, (c.wind_reference_depth_m - z) / c.wind_reference_depth_m)
-    k, s = _lerp_index(c.table_dz_m, currents.shape[0], z)
-    sn = currents[k, 0] * (1.0 - s) + currents[k + 1, 0] * s
-    se = currents[k, 1] * (1.0 - s) + currents[k + 1, 1] * s
-    on = currents[k, 2] * (1.0 - s) + currents[k + 1, 2] * s
-    oe = currents[k, 3] * (1.0 - s) + currents[k + 1, 3] * s
-    height_m = seabed_m - z
-    if c.bottom_u_star_mps > 0.0 and height_m < c.bottom_layer_m:
-        scale = 9.0 * c.bottom_u_star_mps / KINEMATIC_VISCOSITY_M2PS
-        law = math.log(max(scale * height_m, 1.0)) / math.log(scale * c.bottom_layer_m)
-        on *= law
-        oe *= law
-    north = wind_shape * fp[0] + fp[2] * sn - fp[3] * se + fp[4] * on - fp[5] * oe
-    east = wind_shape * fp[1] + fp[3] * sn + fp[2] * se + fp[5] * on + fp[4] * oe
-    return north, east
 
 
 @_inline
@@ -200,6 +184,101 @@ def _vehicle(
 
 
 @_inline
+def water(
+    x: float,
+    y: float,
+    z: float,
+    seabed_m: float,
+    density: np.ndarray,
+    currents: np.ndarray,
+    c: Constants,
+) -> tuple[float, float, float, float, float]:
+    """The tables at (x, y, z): (rho, Stokes north, east, ocean current north, east), nominal,
+    the ocean current under eq 6's log law near the seabed. All of a step's table lookups."""
+    rho = _density(x, y, z, density, c)
+    k, s = _lerp_index(c.table_dz_m, currents.shape[0], z)
+    sn = currents[k, 0] * (1.0 - s) + currents[k + 1, 0] * s
+    se = currents[k, 1] * (1.0 - s) + currents[k + 1, 1] * s
+    on = currents[k, 2] * (1.0 - s) + currents[k + 1, 2] * s
+    oe = currents[k, 3] * (1.0 - s) + currents[k + 1, 3] * s
+    height_m = seabed_m - z
+    if c.bottom_u_star_mps > 0.0 and height_m < c.bottom_layer_m:
+        scale = 9.0 * c.bottom_u_star_mps / KINEMATIC_VISCOSITY_M2PS
+        law = math.log(max(scale * height_m, 1.0)) / math.log(scale * c.bottom_layer_m)
+        on *= law
+        oe *= law
+    return rho, sn, se, on, oe
+
+
+@_inline
+def environment_from(
+    t: float, z: float, tables: tuple, fp: tuple, c: Constants
+) -> tuple[float, float, float, float, float, float, float]:
+    """What the sea does to a particle at depth z at time t, whatever its velocity, from its
+    ``water`` tables and forcing ``fp``: (rho, 1/M_x, 1/M_y, 1/M_z, a_z, u_cx, u_cy) of
+    dv/dt = a - c (v - u_c). Arithmetic only, so the lanes of a block vectorise.
+
+    Eq 10 with its two readings fixed (d^2z/dt^2 on the left, rho_0 V_w g on the right) and,
+    horizontally, eq 9 with the wet mass m + rho_0 V_w of eq 23; M adds the added mass. The
+    current is v_c(z) of eq 2: the wind's (eqs 4-5), the Stokes and the ocean tables turned
+    and scaled by the particle's factors.
+    """
+    rho, sn, se, on, oe = tables
+    wet_mass_kg = c.mass_kg + c.ingress_density_kgpm3 * min(
+        c.ingress_rate_m3ps * t, c.ingress_limit_m3
+    )
+    net_weight_n = (wet_mass_kg - rho * c.displacement_m3) * GRAVITY_MPS2
+    wind_shape = max(0.0, 1.0 - z * (1.0 / c.wind_reference_depth_m))
+    north = wind_shape * fp[0] + fp[2] * sn - fp[3] * se + fp[4] * on - fp[5] * oe
+    east = wind_shape * fp[1] + fp[3] * sn + fp[2] * se + fp[5] * on + fp[4] * oe
+    inv_mz = 1.0 / (wet_mass_kg + rho * c.added_mass_z_m3)
+    return (
+        rho,
+        1.0 / (wet_mass_kg + rho * c.added_mass_x_m3),
+        1.0 / (wet_mass_kg + rho * c.added_mass_y_m3),
+        inv_mz,
+        net_weight_n * inv_mz,
+        c.current_beta_over_alpha * north,
+        c.current_beta_over_alpha * east,
+    )
+
+
+@_inline
+def environment(
+    t: float,
+    x: float,
+    y: float,
+    z: float,
+    seabed_m: float,
+    fp: tuple,
+    density: np.ndarray,
+    currents: np.ndarray,
+    c: Constants,
+) -> tuple[float, float, float, float, float, float, float]:
+    """``environment_from`` at (t, x, y, z), looking the tables up."""
+    return environment_from(t, z, water(x, y, z, seabed_m, density, currents, c), fp, c)
+
+
+@_inline
+def drag_rates(
+    env: tuple, u: float, v: float, w: float, c: Constants
+) -> tuple[float, float, float]:
+    """(c_x, c_y, c_z) for velocity (u, v, w) in the ``environment`` env."""
+    if c.quadratic_drag:
+        k = c.drag_alpha * env[0] * math.sqrt((u - env[5]) ** 2 + (v - env[6]) ** 2 + w**2)
+        return (
+            k * c.half_cd_area_x_m2 * env[1],
+            k * c.half_cd_area_y_m2 * env[2],
+            k * c.half_cd_area_z_m2 * env[3],
+        )
+    return (
+        c.drag_alpha * c.linear_drag_x_kgps * env[1],
+        c.drag_alpha * c.linear_drag_y_kgps * env[2],
+        c.drag_alpha * c.linear_drag_z_kgps * env[3],
+    )
+
+
+@_inline
 def coefficients(
     t: float,
     x: float,
@@ -214,28 +293,10 @@ def coefficients(
     currents: np.ndarray,
     c: Constants,
 ) -> tuple[float, float, float, float, float, float]:
-    """(c_x, c_y, c_z, a_z, u_cx, u_cy) of dv/dt = a - c (v - u_c) for one particle.
-
-    Eq 10 with its two readings fixed (d^2z/dt^2 on the left, rho_0 V_w g on the right) and,
-    horizontally, eq 9 with the wet mass m + rho_0 V_w of eq 23.
-    """
-    wet_mass_kg, rho, net_weight_n = _vehicle(t, x, y, z, density, c)
-    cn, ce = _current(z, seabed_m, fp, currents, c)
-    ucx = c.current_beta_over_alpha * cn
-    ucy = c.current_beta_over_alpha * ce
-    mx = wet_mass_kg + rho * c.added_mass_x_m3
-    my = wet_mass_kg + rho * c.added_mass_y_m3
-    mz = wet_mass_kg + rho * c.added_mass_z_m3
-    if c.quadratic_drag:
-        k = c.drag_alpha * rho * math.sqrt((u - ucx) ** 2 + (v - ucy) ** 2 + w**2)
-        cx = k * c.half_cd_area_x_m2 / mx
-        cy = k * c.half_cd_area_y_m2 / my
-        cz = k * c.half_cd_area_z_m2 / mz
-    else:
-        cx = c.drag_alpha * c.linear_drag_x_kgps / mx
-        cy = c.drag_alpha * c.linear_drag_y_kgps / my
-        cz = c.drag_alpha * c.linear_drag_z_kgps / mz
-    return cx, cy, cz, net_weight_n / mz, ucx, ucy
+    """(c_x, c_y, c_z, a_z, u_cx, u_cy) of dv/dt = a - c (v - u_c) for one particle."""
+    env = environment(t, x, y, z, seabed_m, fp, density, currents, c)
+    cx, cy, cz = drag_rates(env, u, v, w, c)
+    return cx, cy, cz, env[4], env[5], env[6]
 
 
 @_inline
@@ -243,6 +304,44 @@ def _trapezoid_step(x: float, v: float, accel: float, c: float, dt: float) -> tu
     """Trapezoidal step of dx/dt = v, dv/dt = accel - c (v - v0)."""
     dv = dt * accel / (1.0 + 0.5 * c * dt)
     return x + dt * (v + 0.5 * dv), v + dv
+
+
+@_inline
+def _trapezoid(state: tuple, env: tuple, rates: tuple, dt: float) -> tuple:
+    """``state`` (x, y, z, u, v, w) a step dt on, under ``env`` and drag ``rates``."""
+    x, y, z, u, v, w = state
+    cx, cy, cz = rates
+    x, u = _trapezoid_step(x, u, -cx * (u - env[5]), cx, dt)
+    y, v = _trapezoid_step(y, v, -cy * (v - env[6]), cy, dt)
+    z, w = _trapezoid_step(z, w, env[4] - cz * w, cz, dt)
+    return x, y, z, u, v, w
+
+
+@_inline
+def _extrapolate(now: tuple, history: tuple, ahead_s: float) -> tuple:
+    """The environment ``ahead_s`` after ``now``, linear through the previous step's start."""
+    r = ahead_s / history[7]
+    return (
+        now[0] + r * (now[0] - history[0]),
+        now[1] + r * (now[1] - history[1]),
+        now[2] + r * (now[2] - history[2]),
+        now[3] + r * (now[3] - history[3]),
+        now[4] + r * (now[4] - history[4]),
+        now[5] + r * (now[5] - history[5]),
+        now[6] + r * (now[6] - history[6]),
+    )
+
+
+@_inline
+def _midpoint_step(state: tuple, now: tuple, mid: tuple, dt: float, c: Constants) -> tuple:
+    """A step dt from ``state`` with the environment ``now`` at its start and ``mid`` at its
+    midpoint: the drag rates of the velocity predicted at the midpoint, applied from the start.
+
+    Predicting the midpoint velocity keeps the stiff quadratic drag damped; the coefficients'
+    change enters at second order.
+    """
+    half = _trapezoid(state, now, drag_rates(now, state[3], state[4], state[5], c), 0.5 * dt)
+    return _trapezoid(state, mid, drag_rates(mid, half[3], half[4], half[5], c), dt)
 
 
 @_jit
@@ -316,21 +415,25 @@ def _free_step(
     currents: np.ndarray,
     c: Constants,
     dt: float,
-) -> None:
-    """One midpoint-coefficient trapezoidal step of a particle in the water column, on s (6,)."""
-    x, y, z, u, v, w = s[0], s[1], s[2], s[3], s[4], s[5]
-    cx, cy, cz, az, ucx, ucy = coefficients(t, x, y, z, u, v, w, depth, fp, density, currents, c)
-    h = 0.5 * dt
-    xm, um = _trapezoid_step(x, u, -cx * (u - ucx), cx, h)
-    ym, vm = _trapezoid_step(y, v, -cy * (v - ucy), cy, h)
-    zm, wm = _trapezoid_step(z, w, az - cz * w, cz, h)
-    cx, cy, cz, az, ucx, ucy = coefficients(
-        t + h, xm, ym, zm, um, vm, wm, depth, fp, density, currents, c
-    )
-    # Midpoint coefficients applied from the start: second order in the coefficients' change.
-    s[0], s[3] = _trapezoid_step(x, u, -cx * (u - ucx), cx, dt)
-    s[1], s[4] = _trapezoid_step(y, v, -cy * (v - ucy), cy, dt)
-    s[2], s[5] = _trapezoid_step(z, w, az - cz * w, cz, dt)
+    history: tuple,
+) -> tuple:
+    """One step of a particle in the water column, on s (6,); returns the history for the next.
+
+    ``history`` is the environment at the previous step's start and that step's length (its
+    8th value; zero where there is none). With history the midpoint's environment (density,
+    current, weight: smooth along the track) is extrapolated from the last two step starts,
+    which costs one table lookup a step and keeps the scheme second order; without, it is
+    looked up at the midpoint predicted by a half step.
+    """
+    state = (s[0], s[1], s[2], s[3], s[4], s[5])
+    now = environment(t, s[0], s[1], s[2], depth, fp, density, currents, c)
+    if history[7] > 0.0:
+        mid = _extrapolate(now, history, 0.5 * dt)
+    else:
+        half = _trapezoid(state, now, drag_rates(now, s[3], s[4], s[5], c), 0.5 * dt)
+        mid = environment(t + 0.5 * dt, half[0], half[1], half[2], depth, fp, density, currents, c)
+    s[0], s[1], s[2], s[3], s[4], s[5] = _midpoint_step(state, now, mid, dt, c)
+    return (now[0], now[1], now[2], now[3], now[4], now[5], now[6], dt)
 
 
 @_inline
@@ -377,16 +480,70 @@ def _glide_step(
 
 
 @_inline
-def _at_neutral_buoyancy(t: float, s: np.ndarray, density: np.ndarray, c: Constants) -> bool:
+def _at_neutral_buoyancy(
+    t: float, x: float, y: float, z: float, w: float, density: np.ndarray, c: Constants
+) -> bool:
     """Ingress over, barely moving vertically, and too little net weight to speed up again."""
-    if c.ingress_rate_m3ps * t < c.ingress_limit_m3 or abs(s[5]) > c.rest_speed_mps:
+    if c.ingress_rate_m3ps * t < c.ingress_limit_m3 or abs(w) > c.rest_speed_mps:
         return False
-    _, rho, net_weight_n = _vehicle(t, s[0], s[1], s[2], density, c)
+    _, rho, net_weight_n = _vehicle(t, x, y, z, density, c)
     if c.quadratic_drag:
         hold_n = rho * c.half_cd_area_z_m2 * c.rest_speed_mps**2
     else:
         hold_n = c.linear_drag_z_kgps * c.rest_speed_mps
     return abs(net_weight_n) <= hold_n
+
+
+@_inline
+def _kick_and_float(state: tuple, key: np.uint64, step: int, dt: float, c: Constants) -> tuple:
+    """``state`` after a free step with its white-noise kick, held up by the surface."""
+    x, y, z, u, v, w = state
+    if c.noise_intensity > 0.0:
+        du, dv = _unit_kicks(key, step)
+        kick = c.noise_intensity * math.sqrt(dt)
+        u += kick * du
+        v += kick * dv
+    if z < 0.0:  # afloat
+        z = 0.0
+        w = max(w, 0.0)
+    return x, y, z, u, v, w
+
+
+@_inline
+def _settle(
+    t_next: float,
+    state: tuple,
+    x0: float,
+    y0: float,
+    gap0: float,
+    depth_m: np.ndarray,
+    density: np.ndarray,
+    c: Constants,
+) -> tuple[tuple, int, bool, float]:
+    """The end of a free step from (x0, y0) at ``gap0`` above the seabed to ``state``, after
+    ``_kick_and_float``: the touchdown and rest tests. Returns (state, status, on bed, seabed
+    depth)."""
+    x, y, z, u, v, w = state
+    status = STATUS_MOVING
+    on_bed = False
+    depth, _, _, inside = seabed(x, y, depth_m, c)
+    if inside and z >= depth:
+        # Touchdown inside the step: where the chord crosses the seabed.
+        frac = gap0 / (gap0 - (z - depth))
+        x = x0 + frac * (x - x0)
+        y = y0 + frac * (y - y0)
+        depth, _, _, inside = seabed(x, y, depth_m, c)
+        z = depth
+        w = 0.0
+        on_bed = True
+    elif _at_neutral_buoyancy(t_next, x, y, z, w, density, c):
+        status = STATUS_NEUTRAL
+    elif z == 0.0 and c.ingress_rate_m3ps * t_next >= c.ingress_limit_m3:
+        if _vehicle(t_next, x, y, 0.0, density, c)[2] < 0.0:
+            status = STATUS_SURFACED
+    if not inside:
+        status = STATUS_LEFT_GRID
+    return (x, y, z, u, v, w), status, on_bed, depth
 
 
 @_inline
@@ -403,53 +560,241 @@ def advance(
     density: np.ndarray,
     currents: np.ndarray,
     c: Constants,
-) -> tuple[int, bool, float, float]:
-    """One step of one particle, in place on s (6,): a glide on the bed, or a free step with
-    its white noise, then the surface, touchdown and rest tests.
+    history: tuple,
+) -> tuple[int, bool, float, float, tuple]:
+    """One step of one particle, in place on s (6,): a glide on the bed, or a free step and
+    its ``_settle``.
 
-    Returns (status, on bed, seabed depth below it, time at rest once status is set). The
-    Monte Carlo and the convoy of :mod:`.interaction` both step particles with it.
+    Returns (status, on bed, seabed depth below it, time at rest once status is set, history
+    for the next step; start from NO_HISTORY). The convoy of :mod:`.interaction` steps its
+    vehicles with it; the Monte Carlo with it and the lane-wise free steps of
+    ``_drift_block``, which are the same arithmetic.
     """
     t_next = t + dt
-    status = STATUS_MOVING
-    inside = True
     if on_bed:
         if _glide_step(t, s, depth_m, density, c, dt):
-            return STATUS_SEAFLOOR, True, depth, t
+            return STATUS_SEAFLOOR, True, depth, t, NO_HISTORY
         depth, _, _, inside = seabed(s[0], s[1], depth_m, c)
         on_bed = _vehicle(t_next, s[0], s[1], depth, density, c)[2] > 0.0
-    else:
-        x0, y0, g0 = s[0], s[1], s[2] - depth
-        _free_step(t, s, depth, fp, density, currents, c, dt)
-        if c.noise_intensity > 0.0:
-            du, dv = _unit_kicks(key, step)
-            kick = c.noise_intensity * math.sqrt(dt)
-            s[3] += kick * du
-            s[4] += kick * dv
-        if s[2] < 0.0:  # afloat: the surface holds it up
-            s[2] = 0.0
-            s[5] = max(s[5], 0.0)
-        depth, _, _, inside = seabed(s[0], s[1], depth_m, c)
-        if inside and s[2] >= depth:
-            # Touchdown inside the step: where the chord crosses the seabed.
-            frac = g0 / (g0 - (s[2] - depth))
-            s[0] = x0 + frac * (s[0] - x0)
-            s[1] = y0 + frac * (s[1] - y0)
-            depth, _, _, inside = seabed(s[0], s[1], depth_m, c)
-            s[2] = depth
-            s[5] = 0.0
-            on_bed = True
-        elif _at_neutral_buoyancy(t_next, s, density, c):
-            status = STATUS_NEUTRAL
-        elif s[2] == 0.0 and c.ingress_rate_m3ps * t_next >= c.ingress_limit_m3:
-            if _vehicle(t_next, s[0], s[1], 0.0, density, c)[2] < 0.0:
-                status = STATUS_SURFACED
-    if not inside:
-        status = STATUS_LEFT_GRID
-    return status, on_bed, depth, t_next
+        status = STATUS_MOVING if inside else STATUS_LEFT_GRID
+        return status, on_bed, depth, t_next, NO_HISTORY
+    x0, y0, gap0 = s[0], s[1], s[2] - depth
+    history = _free_step(t, s, depth, fp, density, currents, c, dt, history)
+    state = _kick_and_float((s[0], s[1], s[2], s[3], s[4], s[5]), key, step, dt, c)
+    state, status, on_bed, depth = _settle(t_next, state, x0, y0, gap0, depth_m, density, c)
+    s[0], s[1], s[2], s[3], s[4], s[5] = state
+    return status, on_bed, depth, t_next, history
 
 
-@numba.njit(cache=True, parallel=True, fastmath=True)
+LANES = 32  # particles a block steps together; a multiple of the widest vector (8 doubles)
+BLOCK = 1024  # particles a parallel task feeds through its lanes
+
+
+@_inline
+def _lane6(columns: np.ndarray, lane: int) -> tuple:
+    """Column ``lane`` of a (6, LANES) array as a tuple of scalars."""
+    return (
+        columns[0, lane], columns[1, lane], columns[2, lane],
+        columns[3, lane], columns[4, lane], columns[5, lane],
+    )  # fmt: skip
+
+
+@_inline
+def _lane8(columns: np.ndarray, lane: int) -> tuple:
+    """Column ``lane`` of an (8, LANES) array as a tuple of scalars."""
+    return _lane6(columns, lane) + (columns[6, lane], columns[7, lane])
+
+
+@_inline
+def _load_lane(
+    lane: int, n: int, final: np.ndarray, forcing: np.ndarray, depth_m: np.ndarray,
+    c: Constants, root: np.uint64, first_index: int, lane_state: np.ndarray,
+    history: np.ndarray, lane_forcing: np.ndarray, t: np.ndarray, next_step_s: np.ndarray,
+    step: np.ndarray, key: np.ndarray, particle: np.ndarray, on_bed: np.ndarray,
+    depth: np.ndarray,
+) -> None:  # fmt: skip
+    """Put particle n, at its release, into ``lane``."""
+    for i in range(6):
+        lane_state[i, lane] = final[n, i]
+        lane_forcing[i, lane] = forcing[n, i]
+    history[7, lane] = 0.0
+    key[lane] = _splitmix64(root ^ np.uint64(first_index + n))
+    depth[lane] = seabed(final[n, 0], final[n, 1], depth_m, c)[0]
+    on_bed[lane] = final[n, 2] >= depth[lane]
+    if on_bed[lane]:
+        lane_state[2, lane] = depth[lane]
+    t[lane] = 0.0
+    next_step_s[lane] = min(c.first_step_s, c.dt_s)
+    step[lane] = 0
+    particle[lane] = n
+
+
+@_inline
+def _look_up(
+    lane: int, lane_state: np.ndarray, depth: np.ndarray, start: np.ndarray, tables: np.ndarray,
+    density: np.ndarray, currents: np.ndarray, c: Constants,
+) -> None:  # fmt: skip
+    """The lane's ``water`` tables and start (x0, y0, gap above the seabed) for a free step."""
+    x, y, z = lane_state[0, lane], lane_state[1, lane], lane_state[2, lane]
+    start[0, lane], start[1, lane], start[2, lane] = x, y, z - depth[lane]
+    w = water(x, y, z, depth[lane], density, currents, c)
+    for i in range(5):
+        tables[i, lane] = w[i]
+
+
+@_inline
+def _retire_lane(
+    lane: int, state: int, reached: float, final: np.ndarray, status: np.ndarray,
+    t_rest: np.ndarray, steps: np.ndarray, c: Constants, lane_state: np.ndarray,
+    particle: np.ndarray, step: np.ndarray,
+) -> int:  # fmt: skip
+    """Write the lane's particle out (at rest, or still moving at max_time_s); returns 1."""
+    n = particle[lane]
+    for i in range(6):
+        final[n, i] = lane_state[i, lane]
+    status[n] = state
+    t_rest[n] = reached if state != STATUS_MOVING else c.max_time_s
+    steps[n] = step[lane]
+    particle[lane] = -1
+    return 1
+
+
+@_jit
+def _drift_block(
+    lo: int,
+    hi: int,
+    final: np.ndarray,
+    status: np.ndarray,
+    t_rest: np.ndarray,
+    steps: np.ndarray,
+    forcing: np.ndarray,
+    depth_m: np.ndarray,
+    density: np.ndarray,
+    currents: np.ndarray,
+    c: Constants,
+    root: np.uint64,
+    first_index: int,
+    trajectories: np.ndarray,
+) -> None:
+    """Drift particles lo..hi of ``final`` (N, 6, from their release) to rest, LANES at a time.
+
+    A lane holds one particle and takes the next one when its particle rests. A step has three
+    passes over the lanes: a scalar one that steps the particles on the bed or without history
+    with ``advance``, a branch-free one that the compiler vectorises (the free steps'
+    arithmetic, as in ``_free_step``), and a scalar one that ``_settle``s those and looks up
+    their tables for the next step. Each particle's arithmetic depends on it alone, so the bits
+    do not depend on which lane or block it went through.
+    """
+    n_traj, n_samples = trajectories.shape[0], trajectories.shape[1]
+    lane_state = np.zeros((6, LANES))
+    history = np.ones((8, LANES))  # ones: idle lanes compute finite garbage
+    tables = np.ones((5, LANES))
+    lane_forcing = np.zeros((6, LANES))
+    start = np.zeros((3, LANES))  # x0, y0 and the gap above the seabed at the step's start
+    t = np.zeros(LANES)
+    dt = np.ones(LANES)
+    next_step_s = np.zeros(LANES)
+    step = np.zeros(LANES, dtype=np.int64)
+    key = np.zeros(LANES, dtype=np.uint64)
+    particle = np.full(LANES, -1, dtype=np.int64)
+    on_bed = np.zeros(LANES, dtype=np.bool_)
+    depth = np.zeros(LANES)
+    free = np.zeros(LANES, dtype=np.bool_)
+    looked_up = np.zeros(LANES, dtype=np.bool_)  # tables and start hold this step's
+    s = np.empty(6)
+    queued = lo
+    busy = 0
+    for lane in range(LANES):
+        if queued < hi:
+            _load_lane(
+                lane, queued, final, forcing, depth_m, c, root, first_index, lane_state, history,
+                lane_forcing, t, next_step_s, step, key, particle, on_bed, depth,
+            )  # fmt: skip
+            queued += 1
+            busy += 1
+    while busy > 0:
+        for lane in range(LANES):
+            free[lane] = False
+            n = particle[lane]
+            if n < 0:
+                continue
+            k = step[lane]
+            if n < n_traj and k % c.trajectory_every == 0 and k // c.trajectory_every < n_samples:
+                row = k // c.trajectory_every
+                for i in range(3):
+                    trajectories[n, row, i] = lane_state[i, lane]
+            dt[lane] = min(next_step_s[lane], c.max_time_s - t[lane])
+            next_step_s[lane] = min(next_step_s[lane] * STEP_GROWTH, c.dt_s)
+            if on_bed[lane] or history[7, lane] == 0.0:
+                for i in range(6):
+                    s[i] = lane_state[i, lane]
+                state, on_bed[lane], depth[lane], reached, hist = advance(
+                    t[lane], dt[lane], k, s, _lane6(lane_forcing, lane), key[lane], on_bed[lane],
+                    depth[lane], depth_m, density, currents, c, _lane8(history, lane),
+                )  # fmt: skip
+                for i in range(6):
+                    lane_state[i, lane] = s[i]
+                for i in range(8):
+                    history[i, lane] = hist[i]
+                looked_up[lane] = False
+            else:
+                free[lane] = True
+                if not looked_up[lane]:  # its last step was not a free one
+                    _look_up(lane, lane_state, depth, start, tables, density, currents, c)
+                continue
+            t[lane] += dt[lane]
+            step[lane] += 1
+            if state != STATUS_MOVING or t[lane] >= c.max_time_s:
+                busy -= _retire_lane(lane, state, reached, final, status, t_rest, steps, c,
+                                     lane_state, particle, step)  # fmt: skip
+                if queued < hi:
+                    _load_lane(lane, queued, final, forcing, depth_m, c, root, first_index,
+                               lane_state, history, lane_forcing, t, next_step_s, step, key,
+                               particle, on_bed, depth)  # fmt: skip
+                    queued += 1
+                    busy += 1
+        for lane in range(LANES):  # vectorised: no calls, no early exits
+            w = (tables[0, lane], tables[1, lane], tables[2, lane], tables[3, lane],
+                 tables[4, lane])  # fmt: skip
+            old = _lane6(lane_state, lane)
+            hist = _lane8(history, lane)
+            now = environment_from(t[lane], old[2], w, _lane6(lane_forcing, lane), c)
+            mid = _extrapolate(now, hist, 0.5 * dt[lane])
+            new = _midpoint_step(old, now, mid, dt[lane], c)
+            new = _kick_and_float(new, key[lane], step[lane], dt[lane], c)
+            keep = free[lane]
+            for i in range(6):
+                lane_state[i, lane] = new[i] if keep else old[i]
+            for i in range(7):
+                history[i, lane] = now[i] if keep else hist[i]
+            history[7, lane] = dt[lane] if keep else hist[7]
+        for lane in range(LANES):
+            if not free[lane]:
+                continue
+            t_next = t[lane] + dt[lane]
+            settled, state, on_bed[lane], depth[lane] = _settle(
+                t_next, _lane6(lane_state, lane), start[0, lane], start[1, lane], start[2, lane],
+                depth_m, density, c,
+            )  # fmt: skip
+            for i in range(6):
+                lane_state[i, lane] = settled[i]
+            t[lane] = t_next
+            step[lane] += 1
+            looked_up[lane] = state == STATUS_MOVING and not on_bed[lane]
+            if looked_up[lane]:  # the next step's tables, while the particle is at hand
+                _look_up(lane, lane_state, depth, start, tables, density, currents, c)
+            if state != STATUS_MOVING or t_next >= c.max_time_s:
+                busy -= _retire_lane(lane, state, t_next, final, status, t_rest, steps, c,
+                                     lane_state, particle, step)  # fmt: skip
+                if queued < hi:
+                    _load_lane(lane, queued, final, forcing, depth_m, c, root, first_index,
+                               lane_state, history, lane_forcing, t, next_step_s, step, key,
+                               particle, on_bed, depth)  # fmt: skip
+                    queued += 1
+                    busy += 1
+
+
+@numba.njit(cache=True, parallel=True, fastmath=True, error_model="numpy")
 def _integrate(
     state0: np.ndarray,
     forcing: np.ndarray,
@@ -466,36 +811,12 @@ def _integrate(
     status = np.zeros(n_particles, dtype=np.int8)
     t_rest = np.full(n_particles, c.max_time_s)
     steps = np.zeros(n_particles, dtype=np.int64)
-    n_traj, n_samples = trajectories.shape[0], trajectories.shape[1]
     root = _splitmix64(np.uint64(seed))
-    for n in numba.prange(n_particles):
-        s = final[n]
-        fp = forcing_row(forcing, n)
-        key = _splitmix64(root ^ np.uint64(first_index + n))
-        depth, _, _, inside = seabed(s[0], s[1], depth_m, c)
-        on_bed = s[2] >= depth
-        if on_bed:
-            s[2] = depth
-        t = 0.0
-        k = 0
-        step_s = min(c.first_step_s, c.dt_s)
-        while t < c.max_time_s:
-            if n < n_traj and k % c.trajectory_every == 0 and k // c.trajectory_every < n_samples:
-                row = k // c.trajectory_every
-                trajectories[n, row, 0], trajectories[n, row, 1] = s[0], s[1]
-                trajectories[n, row, 2] = s[2]
-            dt = min(step_s, c.max_time_s - t)
-            step_s = min(step_s * STEP_GROWTH, c.dt_s)
-            state, on_bed, depth, reached = advance(
-                t, dt, k, s, fp, key, on_bed, depth, depth_m, density, currents, c
-            )
-            t += dt
-            k += 1
-            if state != STATUS_MOVING:
-                status[n] = state
-                t_rest[n] = reached
-                break
-        steps[n] = k
+    for b in numba.prange((n_particles + BLOCK - 1) // BLOCK):
+        _drift_block(
+            b * BLOCK, min((b + 1) * BLOCK, n_particles), final, status, t_rest, steps,
+            forcing, depth_m, density, currents, c, root, first_index, trajectories,
+        )  # fmt: skip
     return final, status, t_rest, steps
 
 

@@ -56,6 +56,7 @@ from ..config import Config, ConfigError, bounded
 from ..ocean import build_ocean
 from ..scenario import Scenario
 from .dynamics import (
+    NO_HISTORY,
     STATUS_MOVING,
     STATUS_NAMES,
     STEP_GROWTH,
@@ -241,6 +242,7 @@ def _integrate_convoy(
         own = np.empty((n_vehicles, 3))
         mass = np.empty((n_vehicles, 3))
         rho = np.empty(n_vehicles)
+        histories = [NO_HISTORY] * n_vehicles
         for j in range(n_vehicles):
             keys[j] = _splitmix64(root ^ np.uint64(n * n_vehicles + j))
             depth[j] = seabed(s[j, 0], s[j, 1], depth_m, c)[0]
@@ -262,9 +264,9 @@ def _integrate_convoy(
             for j in range(n_vehicles):
                 if status[n, j] != STATUS_MOVING:
                     continue
-                state, bed, depth_j, reached = advance(
+                state, bed, depth_j, reached, histories[j] = advance(
                     t, dt, k, s[j], fp, keys[j], on_bed[j], depth[j], depth_m, density,
-                    currents, c,
+                    currents, c, histories[j],
                 )  # fmt: skip
                 on_bed[j], depth[j] = bed, depth_j
                 if state != STATUS_MOVING:
