@@ -156,6 +156,27 @@ def test_the_update_touches_only_cells_the_swath_can_reach(cloud):
     assert (np.abs(ys[changed[:, 1]] + 500.0) <= reach).all()
 
 
+@pytest.mark.parametrize("sensor", [ROV_LIKE, VISUAL])
+def test_the_particle_index_changes_which_particles_are_visited_not_the_update(cloud, sensor):
+    rng = np.random.default_rng(4)
+    beliefs = [
+        belief_prior(cloud, BeliefConfig(kind="particles", index_split=split), batch_size=3)
+        for split in (1, 4, 7)
+    ]
+    assert beliefs[1].index_start.shape == (beliefs[1].grid.n_x * beliefs[1].grid.n_y * 16 + 1,)
+    np.testing.assert_array_equal(rasterise(beliefs[0]), rasterise(beliefs[1]))
+    here = rng.normal([1000.0, -500.0], 100.0, size=(3, 2))
+    for _ in range(200):
+        there = here + rng.normal(0.0, 30.0, size=(3, 2))
+        found = [update_belief(b, here, there, sensor) for b in beliefs]
+        np.testing.assert_allclose(found[1], found[0], rtol=1e-9, atol=1e-15)
+        np.testing.assert_allclose(found[2], found[0], rtol=1e-9, atol=1e-15)
+        here = there
+    # the same weights, each split storing the particles in its own order
+    for b in beliefs[1:]:
+        np.testing.assert_allclose(rasterise(b), rasterise(beliefs[0]), rtol=1e-9, atol=1e-15)
+
+
 @pytest.mark.parametrize("kind", ["grid", "particles"])
 @pytest.mark.parametrize("sensor", [ROV_LIKE.replace(detection_probability=1.0), VISUAL])
 def test_total_probability_stays_one_over_thousands_of_updates(cloud, kind, sensor):

@@ -12,6 +12,7 @@ from gymnasium.utils.env_checker import check_env
 import subsearch_env  # noqa: F401 - registers the envs
 from subsearch_env import ConfigError
 from subsearch_env.envs import SubSearchEnv, SubSearchVecEnvSB3, SubSearchVectorEnv
+from subsearch_env.search.belief import rasterise
 
 FAST = {"cloud_particles": 2000}
 
@@ -151,6 +152,23 @@ def test_particle_belief_runs_the_same_api() -> None:
     for _ in range(20):
         obs, reward, *_ = env.step(np.array([1.0, 1.0]))
     assert env.observation_space.contains(obs) and np.isfinite(reward)
+
+
+def test_the_particle_raster_the_step_keeps_is_the_belief_summed_again() -> None:
+    env = SubSearchEnv(belief={"kind": "particles"}, **FAST)
+    env.reset(seed=3)
+    engine = env.unwrapped.engine
+    engine.state.device[0, 0, :2] = engine.cloud_xy[0]  # search, not transit
+    engine.state.clock[0, 0] = engine.start_s + 1.0
+    rng = np.random.default_rng(0)
+    for _ in range(60):
+        _, _, terminated, truncated, _ = env.step(rng.uniform(-1, 1, 2))
+        if terminated or truncated:
+            break
+    assert engine.belief.mass[0] < 1.0  # it did look at the cloud
+    np.testing.assert_allclose(
+        engine.raster[0] / engine.belief.mass[0], rasterise(engine.belief)[0], atol=1e-12
+    )
 
 
 @pytest.mark.parametrize(

@@ -18,7 +18,7 @@ import types
 import numba
 import numpy as np
 
-from ..search.belief import _MAX_POD, _update_grid, _update_particles
+from ..search.belief import _MAX_POD, _update_grid, _update_particles, cell_mass
 from ..search.sensors import SensorKernel, point_pod
 from .types import KernelParams
 
@@ -83,17 +83,13 @@ def fill_coarse(
 
 @numba.njit(cache=True)
 def _raster_particles(
-    weights: np.ndarray, cell_start: np.ndarray, raster: np.ndarray, e: int, i0: int, i1: int,
-    j0: int, j1: int,
+    weights: np.ndarray, index_start: np.ndarray, split: int, raster: np.ndarray, e: int,
+    i0: int, i1: int, j0: int, j1: int,
 ) -> None:  # fmt: skip
     n_y = raster.shape[2]
     for i in range(i0, i1 + 1):
         for j in range(j0, j1 + 1):
-            c = i * n_y + j
-            total = 0.0
-            for k in range(cell_start[c], cell_start[c + 1]):
-                total += weights[e, k]
-            raster[e, i, j] = total
+            raster[e, i, j] = cell_mass(weights, e, index_start, split, i * n_y + j)
 
 
 @numba.njit(cache=True, inline="always")
@@ -137,7 +133,7 @@ def step_batch(
     particle_weights: np.ndarray,  # (E, N) particle belief, or unused (E, 1)
     mass: np.ndarray,  # (E,) the belief's total weight Z
     points: np.ndarray,  # (N, 2) particle positions (particle belief) or (0, 2)
-    cell_start: np.ndarray,  # (n_x n_y + 1,) first particle of each cell, or (1,)
+    index_start: np.ndarray,  # (n_x n_y S^2 + 1,) first particle of each index cell, or (1,)
     raster: np.ndarray,  # (E, n_x, n_y) cell masses: the weights themselves for a grid belief
     coarse: np.ndarray,  # (E, C, C) unnormalised mass of each coarse block
     block_x: np.ndarray,  # (C + 1,) first fine row of each coarse block
@@ -194,9 +190,9 @@ def step_batch(
                 )
                 if p.particles:
                     _update_particles(
-                        particle_weights[e : e + 1], mass[e : e + 1], points, cell_start,
-                        p.grid_x0_m, p.grid_y0_m, p.cell_m, n_y, seg_start, seg_end, first,
-                        sensor, looked,
+                        particle_weights[e : e + 1], mass[e : e + 1], points, index_start,
+                        p.index_split, p.grid_x0_m, p.grid_y0_m, p.cell_m, n_y, seg_start,
+                        seg_end, first, sensor, looked, raster[e : e + 1],
                     )  # fmt: skip
                 else:
                     _update_grid(
@@ -253,13 +249,16 @@ def step_batch(
         reward_parts[e, 1] = -p.cost_weight_per_kusd * cost_usd / 1000.0
         reward_parts[e, 2] = shaping
         reward[e] = reward_parts[e, 0] + reward_parts[e, 1] + shaping
-        if mass[e] > mass0:  # the belief was rescaled to sum 1: every coarse block changed
+        rescaled = mass[e] > mass0  # the belief was rescaled to sum 1: every cell changed
+        if rescaled:
             i0, i1, j0, j1 = 0, n_x - 1, 0, n_y - 1
         i0, i1 = max(i0, 0), min(i1, n_x - 1)
         j0, j1 = max(j0, 0), min(j1, n_y - 1)
         if i0 <= i1 and j0 <= j1:
-            if p.particles:
-                _raster_particles(particle_weights, cell_start, raster, e, i0, i1, j0, j1)
+            if p.particles and rescaled:  # else the updates kept the raster up to date
+                _raster_particles(
+                    particle_weights, index_start, p.index_split, raster, e, i0, i1, j0, j1
+                )
             fill_coarse(raster, block_x, block_y, e, i0, i1, j0, j1, coarse)
         _observe_episode(e, device, clock, raster, coarse, agent, p, obs)
     return True

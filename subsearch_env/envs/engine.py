@@ -156,6 +156,7 @@ class SearchEngine:
             window_cells=obs_cfg.window_cells,
             subsamples=config.belief.subsamples,
             particles=self.particles,
+            index_split=config.belief.index_split,
         )
         self.block_x = np.ceil(np.arange(n_c + 1) * self.grid.n_x / n_c).astype(np.int64)
         self.block_y = np.ceil(np.arange(n_c + 1) * self.grid.n_y / n_c).astype(np.int64)
@@ -164,7 +165,7 @@ class SearchEngine:
         self.grid_weights = np.zeros((e, 1, 1)) if self.particles else self.belief.weights
         self.particle_weights = self.belief.weights if self.particles else np.zeros((e, 1))
         self.points = self.belief.points_xy if self.particles else np.zeros((0, 2))
-        self.cell_start = self.belief.cell_start if self.particles else np.zeros(1, np.int64)
+        self.index_start = self.belief.index_start if self.particles else np.zeros(1, np.int64)
         prior_raster = (
             rasterise(belief_prior(self.cloud_xy, self.belief_config, 1))
             if self.particles
@@ -271,7 +272,7 @@ class SearchEngine:
         ok = self._kernel(
             self.commands(actions), s.device, s.on_station, s.clock, s.targets, s.found,
             s.found_at_s, s.key, s.steps, s.done, self.grid_weights, self.particle_weights,
-            self.belief.mass, self.points, self.cell_start, self.raster, self.coarse,
+            self.belief.mass, self.points, self.index_start, self.raster, self.coarse,
             self.block_x, self.block_y, self.agent, self.params, self._obs, self._reward,
             self.reward_parts, self._terminated, self._truncated,
         )  # fmt: skip

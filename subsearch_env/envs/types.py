@@ -76,6 +76,7 @@ class KernelParams(NamedTuple):
     window_cells: int
     subsamples: int
     particles: bool  # belief kind
+    index_split: int  # particle belief: index cells per cell axis
 
 
 @dataclass(frozen=True, eq=False)

@@ -95,9 +95,12 @@ class BeliefConfig(Config):
     """
 
     kind: Literal["auto", "grid", "particles"] = "auto"
-    cell_m: float = bounded(100.0, gt=0.0)  # grid cell; for particles, the raster and index cell
+    cell_m: float = bounded(100.0, gt=0.0)  # grid cell; for particles, the observation raster's
     margin_m: float = bounded(500.0, ge=0.0)  # around the cloud
     subsamples: int = bounded(4, ge=1, le=16)  # per cell axis, for the expected POD of a cell
+    # particles: index cells per cell axis. An update visits the particles of the index cells
+    # its swath's bounding box touches, so cells much smaller than the swath visit few others.
+    index_split: int = bounded(4, ge=1, le=16)
 
 
 @dataclass(frozen=True)
@@ -184,14 +187,17 @@ class GridBelief:
 class ParticleBelief:
     """Particle probabilities w / Z for B envs; ``weights`` and ``mass`` change in place.
 
-    The particles are stored sorted by the cell of ``grid`` that holds them, particle
-    ``cell_start[c]`` being the first of cell c = i * n_y + j, so that an update visits only
-    the particles of the cells a step can reach.
+    The particles are indexed by the cells of a finer grid, ``index_split`` of them along each
+    axis of a cell of ``grid``, and stored sorted by (cell of ``grid``, index cell in it, row
+    major): the particles of index cell (si, sj) of cell c = i * n_y + j start at
+    ``index_start[(c * S + si) * S + sj]`` (S = index_split). An update visits only the
+    particles of the index cells a step can reach; a cell's particles are one run, for rasters.
     """
 
     grid: GridSpec
-    points_xy: NDArray[np.float64]  # (N, 2), sorted by cell
-    cell_start: NDArray[np.int64]  # (n_x * n_y + 1,)
+    index_split: int
+    points_xy: NDArray[np.float64]  # (N, 2), sorted by index cell
+    index_start: NDArray[np.int64]  # (n_x * n_y * S * S + 1,)
     prior: NDArray[np.float64]  # (N,) = 1 / N
     weights: NDArray[np.float64]  # (B, N)
     mass: NDArray[np.float64]  # (B,)
@@ -223,15 +229,22 @@ def belief_prior(particles_xy: ArrayLike, config: BeliefConfig, batch_size: int)
         prior = histogram(points, grid)
         weights = np.repeat(prior[None], batch_size, axis=0)  # writable, even for B = 1
         return GridBelief(grid, config.subsamples, prior, weights, mass)
-    i, j = grid.cell_index(points)
-    cell = i * grid.n_y + j
-    order = np.argsort(cell, kind="stable")
-    counts = np.bincount(cell, minlength=grid.n_x * grid.n_y)
-    cell_start = np.concatenate(([0], np.cumsum(counts))).astype(np.int64)
+    split = config.index_split
+    grid.cell_index(points)  # every point on the grid
+    fine_m = grid.cell_m / split  # index cells by the kernels' floor((x - origin) / cell)
+    fine_i = np.floor((points[:, 0] - grid.origin_x_m) / fine_m).astype(np.int64)
+    fine_j = np.floor((points[:, 1] - grid.origin_y_m) / fine_m).astype(np.int64)
+    fine_i = np.clip(fine_i, 0, grid.n_x * split - 1)  # rounding at the grid's edges
+    fine_j = np.clip(fine_j, 0, grid.n_y * split - 1)
+    (i, si), (j, sj) = np.divmod(fine_i, split), np.divmod(fine_j, split)
+    key = ((i * grid.n_y + j) * split + si) * split + sj
+    order = np.argsort(key, kind="stable")
+    counts = np.bincount(key, minlength=grid.n_x * grid.n_y * split * split)
+    index_start = np.concatenate(([0], np.cumsum(counts))).astype(np.int64)
     prior = np.full(points.shape[0], 1.0 / points.shape[0])
     weights = np.repeat(prior[None], batch_size, axis=0)
     return ParticleBelief(
-        grid, np.ascontiguousarray(points[order]), cell_start, prior, weights, mass
+        grid, split, np.ascontiguousarray(points[order]), index_start, prior, weights, mass
     )
 
 
@@ -261,7 +274,7 @@ def rasterise(belief: Belief) -> NDArray[np.float64]:
     if isinstance(belief, GridBelief):
         return probabilities(belief)
     cells = np.empty((belief.batch_size, belief.grid.n_x * belief.grid.n_y))
-    _sum_cells(belief.weights, belief.mass, belief.cell_start, cells)
+    _sum_cells(belief.weights, belief.mass, belief.index_start, belief.index_split, cells)
     return cells.reshape((belief.batch_size, *belief.grid.shape))
 
 
@@ -305,7 +318,8 @@ def update_belief(
             belief.weights,
             belief.mass,
             belief.points_xy,
-            belief.cell_start,
+            belief.index_start,
+            belief.index_split,
             grid.origin_x_m,
             grid.origin_y_m,
             grid.cell_m,
@@ -315,6 +329,7 @@ def update_belief(
             first,
             sensor.kernel,
             found,
+            np.empty((batch, 0, 0)),
         )
     return found
 
@@ -494,7 +509,8 @@ def _update_particles(
     weights: np.ndarray,
     mass: np.ndarray,
     points: np.ndarray,
-    cell_start: np.ndarray,
+    index_start: np.ndarray,
+    split: int,
     origin_x: float,
     origin_y: float,
     cell_m: float,
@@ -504,21 +520,37 @@ def _update_particles(
     first_step: np.ndarray,
     sensor: SensorKernel,
     found: np.ndarray,
+    raster: np.ndarray,
 ) -> None:
-    n_x = (cell_start.shape[0] - 1) // n_y
+    """``raster`` (B, n_x, n_y) of cell masses is kept up to date with the weights, or is a
+    (B, 0, 0) dummy: the envs observe it, and subtracting what a step found is cheaper than
+    summing the cells again."""
+    n_x = (index_start.shape[0] - 1) // (n_y * split * split)
+    track = raster.shape[1] > 0
+    fine_m = cell_m / split
     reach_m = sensor.reach_m
     for k in range(weights.shape[0]):
         ax, ay = seg_start[k, 0], seg_start[k, 1]
         bx, by = seg_end[k, 0], seg_end[k, 1]
         dx, dy = bx - ax, by - ay
         length_sq = dx * dx + dy * dy
-        i0, i1 = _cell_range(min(ax, bx) - reach_m, max(ax, bx) + reach_m, origin_x, cell_m, n_x)
-        j0, j1 = _cell_range(min(ay, by) - reach_m, max(ay, by) + reach_m, origin_y, cell_m, n_y)
+        i0, i1 = _cell_range(
+            min(ax, bx) - reach_m, max(ax, bx) + reach_m, origin_x, fine_m, n_x * split
+        )
+        j0, j1 = _cell_range(
+            min(ay, by) - reach_m, max(ay, by) + reach_m, origin_y, fine_m, n_y * split
+        )
         found_weight = 0.0
         for i in range(i0, i1 + 1):
-            for j in range(j0, j1 + 1):
-                c = i * n_y + j
-                for n in range(cell_start[c], cell_start[c + 1]):
+            row = i // split * n_y
+            si = i % split
+            for cj in range(j0 // split, j1 // split + 1):
+                # the index cells of this row in cell (i // split, cj) hold one run of particles
+                first = ((row + cj) * split + si) * split
+                lo = index_start[first + max(j0 - cj * split, 0)]
+                hi = index_start[first + min(j1 - cj * split, split - 1) + 1]
+                run_found = 0.0
+                for n in range(lo, hi):
                     w = weights[k, n]
                     if w == 0.0:
                         continue
@@ -535,19 +567,28 @@ def _update_particles(
                     )
                     if pod > 0.0:
                         pod = min(pod, _MAX_POD)
-                        found_weight += w * pod
+                        run_found += w * pod
                         weights[k, n] = w * (1.0 - pod)
+                found_weight += run_found
+                if track:
+                    raster[k, i // split, cj] -= run_found
         found[k] = _settle_mass(weights[k], mass, k, found_weight)
 
 
 @_jit
+def cell_mass(weights: np.ndarray, e: int, index_start: np.ndarray, split: int, c: int) -> float:
+    """The total weight of env e's particles in cell c of the belief's grid."""
+    total = 0.0
+    for n in range(index_start[c * split * split], index_start[(c + 1) * split * split]):
+        total += weights[e, n]
+    return total
+
+
+@_jit
 def _sum_cells(
-    weights: np.ndarray, mass: np.ndarray, cell_start: np.ndarray, out: np.ndarray
+    weights: np.ndarray, mass: np.ndarray, index_start: np.ndarray, split: int, out: np.ndarray
 ) -> None:
     for k in range(weights.shape[0]):
         scale = 1.0 / mass[k]
         for c in range(out.shape[1]):
-            total = 0.0
-            for n in range(cell_start[c], cell_start[c + 1]):
-                total += weights[k, n]
-            out[k, c] = total * scale
+            out[k, c] = cell_mass(weights, k, index_start, split, c) * scale
