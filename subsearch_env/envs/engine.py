@@ -12,7 +12,9 @@ import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
+import numba
 import numpy as np
 from gymnasium import spaces
 
@@ -201,6 +203,29 @@ class SearchEngine:
         self._truncated = np.zeros(e, dtype=np.bool_)
         self._commands = np.zeros((e, self.n_agents, 2))
         self._kernel = step_one if e == 1 else step_batch
+        st = self.state
+        # Every buffer the kernel edits lives as long as the engine: bound once, since a step
+        # of a single env costs about as much as gathering 25 attributes.
+        self._kernel_args = (
+            st.device, st.on_station, st.clock, st.targets, st.found, st.found_at_s, st.key,
+            st.steps, st.done, self.grid_weights, self.particle_weights, self.belief.mass,
+            self.points, self.index_start, self.raster, self.coarse, self.block_x, self.block_y,
+            self.agent, self.params, self._obs, self._reward, self.reward_parts,
+            self._terminated, self._truncated,
+        )  # fmt: skip
+        self._step = self._dispatch_once
+
+    def _dispatch_once(self, *args: Any) -> bool:
+        """The first step, through numba's dispatcher; then its compiled code directly.
+
+        The kernel's argument types never change (the buffers above, and ``commands`` always
+        C-contiguous float64), so the dispatcher's type resolution, ~2 µs of a ~10 µs single
+        step, need only happen once.
+        """
+        ok = self._kernel(*args)
+        key = tuple(numba.typeof(a) for a in args)
+        self._step = self._kernel.overloads[key].entry_point
+        return ok
 
     def reset(
         self, mask: np.ndarray, rngs: np.random.Generator | Sequence[np.random.Generator]
@@ -261,22 +286,14 @@ class SearchEngine:
             return self.discrete_table[actions]
         if actions.shape != (*shape, 2):
             raise ValueError(f"action: must have shape {(*shape, 2)}, got {actions.shape}")
-        if actions.dtype != np.float64:
+        if actions.dtype != np.float64 or not actions.flags.c_contiguous:
             self._commands[:] = actions
             return self._commands
         return actions
 
     def advance(self, actions: np.ndarray) -> None:
         """Step every episode in place; results stay in the engine's buffers."""
-        s = self.state
-        ok = self._kernel(
-            self.commands(actions), s.device, s.on_station, s.clock, s.targets, s.found,
-            s.found_at_s, s.key, s.steps, s.done, self.grid_weights, self.particle_weights,
-            self.belief.mass, self.points, self.index_start, self.raster, self.coarse,
-            self.block_x, self.block_y, self.agent, self.params, self._obs, self._reward,
-            self.reward_parts, self._terminated, self._truncated,
-        )  # fmt: skip
-        if not ok:
+        if not self._step(self.commands(actions), *self._kernel_args):
             raise ValueError(f"action: must be finite, got {np.asarray(actions).tolist()}")
 
     def step(self, actions: np.ndarray) -> StepResult:

@@ -225,22 +225,25 @@ class MultiSearchEnv(Rendered, ParallelEnv):
         engine.advance(self._actions)
         if self.render_mode is not None:
             self._tracks.append(engine.state.device[0, :, :2].copy())
-        obs = engine._obs[0].astype(np.float32)
-        reward = float(engine._reward[0])
-        terminated = bool(engine._terminated[0])
-        truncated = bool(engine._truncated[0])
-        elapsed_s = float(engine.state.clock[0, 0])
-        index = self._index
-        observations = {a: obs[index[a]] for a in acting}
+        rows = list(engine._obs[0].astype(np.float32))
+        reward = engine._reward.item(0)
+        terminated = engine._terminated.item(0)
+        truncated = engine._truncated.item(0)
+        elapsed_s = engine.state.clock.item(0)
+        index, leaves_at_s = self._index, self._leaves_at_s
+        observations = {a: rows[index[a]] for a in acting}
         rewards = dict.fromkeys(acting, reward)
         terminations = dict.fromkeys(acting, terminated)
-        truncations = {
-            a: not terminated and (truncated or elapsed_s >= self._leaves_at_s[index[a]])
-            for a in acting
-        }
-        infos = self._infos(acting)
-        self.agents = [a for a in acting if not (terminations[a] or truncations[a])]
-        return observations, rewards, terminations, truncations, infos
+        if terminated:
+            truncations = dict.fromkeys(acting, False)
+            self.agents = []
+        elif truncated:
+            truncations = dict.fromkeys(acting, True)
+            self.agents = []
+        else:
+            truncations = {a: elapsed_s >= leaves_at_s[index[a]] for a in acting}
+            self.agents = [a for a in acting if not truncations[a]]
+        return observations, rewards, terminations, truncations, self._infos(acting)
 
     def _set_actions(self, actions: Mapping[str, Any], acting: list[str]) -> None:
         """Check ``actions`` (one per live agent, nothing else) and write them into the engine's
@@ -280,6 +283,7 @@ class MultiSearchEnv(Rendered, ParallelEnv):
         time_h, cost, shaping = engine.reward_parts[0].tolist()
         # Python lists: K is small, and numpy's reductions cost more than they save here.
         found = s.found[0].tolist()
+        found_at_s = s.found_at_s[0].tolist()
         team = {
             "elapsed_s": elapsed_s,
             "found": all(found),
@@ -290,11 +294,13 @@ class MultiSearchEnv(Rendered, ParallelEnv):
             "reward_time": time_h,
             "reward_cost": cost,
             "reward_shaping": shaping,
-            "found_at_s": tuple(
-                t if f else math.inf for f, t in zip(found, s.found_at_s[0].tolist())
-            ),
+            "found_at_s": tuple([t if f else math.inf for f, t in zip(found, found_at_s)]),
         }
-        return {a: {**team, "device": self._device_names[a]} for a in agents}
+        infos = {}
+        for agent in agents:
+            infos[agent] = info = team.copy()
+            info["device"] = self._device_names[agent]
+        return infos
 
     def _tracks_m(self) -> list[np.ndarray]:
         return list(np.stack(self._tracks, axis=1))  # (A, T, 2)
