@@ -88,7 +88,13 @@ class PPOSection(Config):
     """Stable-Baselines3 PPO: actions, policy network and the algorithm's hyper-parameters.
 
     ``actions``: ``waypoint`` (the policy names a point of the belief grid to head for, see
-    :mod:`agents.train`) or ``native`` (the env's own action space). ``policy``: an MLP on the
+    :mod:`agents.train`), ``cell`` (it picks a cell of its observation's window or coarse
+    map to head for, :mod:`agents.cells`; one device) or ``native`` (the env's own action
+    space). ``pretrain_steps`` > 0
+    first clones the greedy belief search into the policy and value networks by DAgger:
+    ``pretrain_rounds`` rounds of that many decisions, each fitted in ``pretrain_epochs``
+    passes over all rounds' data in minibatches of ``batch_size`` (waypoints, one device;
+    :mod:`agents.pretrain`). ``policy``: an MLP on the
     flat observation, ``net_arch`` the hidden layers of its separate policy and value
     networks. One rollout is ``n_envs`` x ``n_steps`` decisions, split into minibatches of
     ``batch_size`` for each of ``n_epochs`` passes. ``learning_rate_final`` (if set) anneals
@@ -96,7 +102,7 @@ class PPOSection(Config):
     episodes (see :class:`RunSection`).
     """
 
-    actions: Literal["waypoint", "native"] = "waypoint"
+    actions: Literal["waypoint", "cell", "native"] = "waypoint"
     policy: Literal["MlpPolicy"] = "MlpPolicy"
     net_arch: tuple[int, ...] = bounded((128, 128), ge=1)
     activation: Literal["tanh", "relu"] = "tanh"
@@ -114,6 +120,9 @@ class PPOSection(Config):
     vf_coef: float = bounded(0.5, ge=0.0)
     max_grad_norm: float = bounded(0.5, gt=0.0)
     total_timesteps: int = bounded(10_000_000, ge=1)
+    pretrain_steps: int = bounded(0, ge=0)
+    pretrain_rounds: int = bounded(3, ge=1)
+    pretrain_epochs: int = bounded(10, ge=1)
     seed: int = bounded(1_000_000, ge=0)
     device: Literal["cpu", "cuda", "auto"] = "cpu"
 
@@ -162,9 +171,22 @@ class TrainConfig(Config):
     train: RunSection = field(default_factory=RunSection)
 
     def validate(self) -> None:
-        if self.ppo.actions == "waypoint" and self.env.config.action_type != "continuous":
+        if self.ppo.pretrain_steps and (
+            self.ppo.actions == "native" or self.env.devices is not None
+        ):
             raise ConfigError(
-                f"ppo.actions = 'waypoint': needs env.config.action_type = 'continuous' "
+                f"ppo.pretrain_steps = {self.ppo.pretrain_steps}: cloning the greedy search "
+                "needs ppo.actions 'waypoint' or 'cell' and one device (no env.devices); "
+                "set it to 0"
+            )
+        if self.ppo.actions == "cell" and self.env.devices is not None:
+            raise ConfigError(
+                "ppo.actions = 'cell': one device only (the cells are its own observation's); "
+                "use 'waypoint' with env.devices"
+            )
+        if self.ppo.actions != "native" and self.env.config.action_type != "continuous":
+            raise ConfigError(
+                f"ppo.actions = {self.ppo.actions!r}: needs env.config.action_type = 'continuous' "
                 f"(the waypoint becomes a velocity command), got {self.env.config.action_type!r}"
             )
         reward = self.env.config.reward

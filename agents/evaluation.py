@@ -189,7 +189,12 @@ def load_policy(name: str, env: SubSearchVectorEnv, seed: int = 0) -> Policy:
     """A baseline by name, or ``ppo:PATH``: an SB3 PPO model, checked against the env."""
     if not name.startswith(_PPO_PREFIX):
         return make_policy(name, env, seed=seed)
-    return _load_ppo(name, env.single_observation_space, env.single_action_space)
+    from .cells import CellGeometry, CellPolicy
+
+    model = _load_ppo(name, env.single_observation_space, env.single_action_space)
+    if isinstance(model.policy, CellPolicy):  # its cells are this env's observation's
+        model.policy.bind(CellGeometry.of(search_setup(env)))
+    return model
 
 
 def run_episodes(
@@ -656,9 +661,11 @@ class FleetEvaluationConfig(Config):
 
 def _check_spaces(name: str, model: Any, observation_space: Any, action_space: Any) -> None:
     """ValueError where an SB3 model's spaces are not the env's (by type and shape)."""
+    # a waypoint or cell policy's predict speaks the env's actions, whatever it samples
+    commands = getattr(model.policy, "env_action_space", model.action_space)
     for what, theirs, ours in (
         ("observation", model.observation_space, observation_space),
-        ("action", model.action_space, action_space),
+        ("action", commands, action_space),
     ):
         if type(theirs) is not type(ours) or theirs.shape != ours.shape:
             raise ValueError(
@@ -674,7 +681,6 @@ def _load_ppo(name: str, observation_space: Any, action_space: Any) -> Any:
         raise FileNotFoundError(f"policy {name!r}: no such model file {str(path)!r}")
     from stable_baselines3 import PPO
 
-    import agents.train  # noqa: F401 - the waypoint policy class of shared-policy models
 
     try:
         model = PPO.load(path, device="cpu")

@@ -32,6 +32,7 @@ import platform
 import subprocess
 import time
 from collections.abc import Sequence
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
@@ -48,6 +49,7 @@ from stable_baselines3.common.utils import LinearSchedule
 from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 
 import subsearch_env
+from baselines.base import search_setup
 from subsearch_env.config import ConfigError, from_mapping, to_mapping
 from subsearch_env.envs import MultiSearchVecEnvSB3, SubSearchVecEnvSB3
 
@@ -60,7 +62,9 @@ from .callbacks import (
     latest_checkpoint,
     save_atomic,
 )
+from .cells import CellActions, CellGeometry, CellPolicy
 from .config import EnvSection, TrainConfig, load_train_config
+from .pretrain import dagger
 
 __all__ = [
     "CONFIG_ATTRIBUTE",
@@ -151,9 +155,13 @@ class WaypointPolicy(ActorCriticPolicy):
         return waypoint_commands(obs, waypoints), state
 
 
-def make_vec_env(env: EnvSection, n_envs: int, seed: int, waypoints: bool) -> VecEnv:
-    """The native SB3 VecEnv of ``n_envs`` episodes of ``env`` (episode i seeded ``seed + i``),
-    waypoint-wrapped or not: SubSearch-v0's, or with ``env.devices`` the multi-device env's."""
+def make_vec_env(
+    env: EnvSection, n_envs: int, seed: int, waypoints: bool, actions: str = "waypoint"
+) -> VecEnv:
+    """The native SB3 VecEnv of ``n_envs`` episodes of ``env`` (episode i seeded ``seed + i``):
+    SubSearch-v0's, or with ``env.devices`` the multi-device env's. With ``waypoints`` its
+    actions are those of ``actions`` (``ppo.actions``: waypoints, or cells of a single
+    device's observation), else the env's own."""
     if env.devices is None:
         venv: VecEnv = SubSearchVecEnvSB3(n_envs, env.scenario, seed, **env.kwargs())
     else:
@@ -162,7 +170,11 @@ def make_vec_env(env: EnvSection, n_envs: int, seed: int, waypoints: bool) -> Ve
         venv = MultiSearchVecEnvSB3(
             n_envs, env.scenario, env.devices, env.n_targets, env.convoy, seed, **env.kwargs()
         )
-    return WaypointActions(venv) if waypoints else venv
+    if not waypoints or actions == "native":
+        return venv
+    if actions == "cell":
+        return CellActions(venv, CellGeometry.of(search_setup(venv)))
+    return WaypointActions(venv)
 
 
 def load_model(path: str | Path, device: str = "cpu") -> tuple[PPO, TrainConfig]:
@@ -181,7 +193,17 @@ def new_model(config: TrainConfig, venv: VecEnv) -> PPO:
     learning_rate: Any = p.learning_rate
     if p.learning_rate_final is not None:
         learning_rate = LinearSchedule(p.learning_rate, p.learning_rate_final, end_fraction=1.0)
-    policy: type[ActorCriticPolicy] | str = WaypointPolicy if p.actions == "waypoint" else p.policy
+    policy: type[ActorCriticPolicy] | str = p.policy
+    policy_kwargs: dict[str, Any] = {
+        "net_arch": list(p.net_arch),
+        "activation_fn": _ACTIVATIONS[p.activation],
+        "log_std_init": p.log_std_init,
+    }
+    if p.actions == "waypoint":
+        policy = WaypointPolicy
+    elif p.actions == "cell":
+        policy = CellPolicy
+        policy_kwargs["cells"] = asdict(venv.geometry)
     return PPO(
         policy,
         venv,
@@ -195,11 +217,7 @@ def new_model(config: TrainConfig, venv: VecEnv) -> PPO:
         ent_coef=p.ent_coef,
         vf_coef=p.vf_coef,
         max_grad_norm=p.max_grad_norm,
-        policy_kwargs={
-            "net_arch": list(p.net_arch),
-            "activation_fn": _ACTIVATIONS[p.activation],
-            "log_std_init": p.log_std_init,
-        },
+        policy_kwargs=policy_kwargs,
         seed=p.seed,
         device=p.device,
         verbose=0,
@@ -328,12 +346,17 @@ def train(
     set_threads(config.train.torch_threads, config.train.env_threads)
 
     p, run = config.ppo, config.train
-    waypoints = p.actions == "waypoint"
-    venv = make_vec_env(config.env, p.n_envs, p.seed, waypoints)
+    waypoints = p.actions != "native"
+    venv = make_vec_env(config.env, p.n_envs, p.seed, waypoints, p.actions)
+    started = time.perf_counter()
+    started_at = dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds")
+    pretrained: dict[str, Any] = {}
     if checkpoint is not None:
         model = PPO.load(checkpoint, env=venv, device=p.device)
     else:
         model = new_model(config, venv)
+        if p.pretrain_steps:
+            pretrained = dagger(model, venv, p.pretrain_steps, p.pretrain_rounds, p.pretrain_epochs)
     setattr(model, CONFIG_ATTRIBUTE, to_mapping(config))
     start_steps = model.num_timesteps
     # a resumed segment draws new episodes: its envs' seeds start past the steps already run
@@ -352,13 +375,14 @@ def train(
         out_dir / "best_model.zip",
         bar,
     )
+    if pretrained:  # the cloned policy is the one to beat: best_model.zip until it is
+        evaluation.init_callback(model)
+        evaluation.evaluate()
     stop = StopOnSignal()
     own = [c for c in (bar, EpisodeStats(), checkpointer, evaluation, stop) if c is not None]
-    started = time.perf_counter()
-    segment = {
-        "started": dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds"),
-        "from_steps": start_steps,
-    }
+    segment: dict[str, Any] = {"started": started_at, "from_steps": start_steps}
+    if pretrained:
+        segment["pretrained"] = pretrained  # its wall time is in the segment's
     # written now so that a run killed outright still names its code and versions
     index = _write_meta(out_dir, {**segment, "status": "running"})
     try:

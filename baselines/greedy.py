@@ -78,6 +78,10 @@ class GreedyBelief(BaselinePolicy):
     def act(
         self, xy: NDArray, heading: NDArray, obs: NDArray, state: NDArray
     ) -> NDArray[np.float64]:
+        return steer(xy, heading, self.aim(xy, obs), self.setup.device.turn_radius_min_m)
+
+    def aim(self, xy: NDArray, obs: NDArray) -> NDArray[np.float64]:
+        """The point (E, 2), metres, each device heads for: the best cell's centre."""
         belief = self.belief(xy, obs)
         dx = self._centre_x - xy[:, 0, None, None]
         dy = self._centre_y - xy[:, 1, None, None]
@@ -92,4 +96,4 @@ class GreedyBelief(BaselinePolicy):
         # an observed belief of nothing (all swept to the floor): back to the datum
         nothing = flat[np.arange(best.size), best] <= 0.0
         aim[nothing] = self.setup.most_probable_xy
-        return steer(xy, heading, aim, self.setup.device.turn_radius_min_m)
+        return aim

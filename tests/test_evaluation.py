@@ -283,3 +283,32 @@ def test_cli_fleet_writes_team_results_and_reports_errors(
             _cli("--policy", "circular_rings", *bad, *fast)
         assert exit_info.value.code == 2
         assert message in capsys.readouterr().err
+
+
+def test_a_cell_action_model_drives_any_grid_through_its_observation(tmp_path: Path) -> None:
+    """Cells name cells of the observation: evaluated on another grid, the model reads them on
+    that grid (here: 150-m cells where it was trained on 100-m ones)."""
+    from agents.cells import CellGeometry, CellPolicy
+    from agents.config import TrainConfig
+    from agents.train import make_vec_env, new_model
+    from baselines.base import search_setup
+    from subsearch_env.config import from_mapping
+
+    config = from_mapping(
+        TrainConfig,
+        {
+            "env": {"config": {"cloud_particles": 2000}},
+            "ppo": {"actions": "cell", "n_envs": 2, "batch_size": 64},
+        },
+    )
+    venv = make_vec_env(config.env, 2, seed=0, waypoints=True, actions="cell")
+    model_path = tmp_path / "cells.zip"
+    new_model(config, venv).save(model_path)
+    coarse = SubSearchVectorEnv(2, cloud_particles=2000, belief={"cell_m": 150.0})
+    policy = load_policy(f"ppo:{model_path}", coarse)
+    assert isinstance(policy.policy, CellPolicy)
+    assert policy.policy.geometry == CellGeometry.of(search_setup(coarse))
+    commands, _ = policy.predict(coarse.reset(seed=0)[0], deterministic=True)
+    assert commands.shape == (2, 2) and np.isfinite(commands).all()
+    result = evaluate(f"ppo:{model_path}", episodes=2, **FAST)
+    assert result.report["policies"][f"ppo:{model_path}"]["episodes"] == 2

@@ -15,12 +15,15 @@ from stable_baselines3 import PPO
 from stable_baselines3.common.callbacks import BaseCallback
 
 from agents.callbacks import latest_checkpoint, run_episodes
+from agents.cells import CellPolicy
 from agents.config import TrainConfig, load_train_config
+from agents.pretrain import clone, greedy_demonstrations, policy_actions
 from agents.train import (
     TrainingInterrupted,
     WaypointPolicy,
     load_model,
     make_vec_env,
+    new_model,
     train,
     waypoint_commands,
 )
@@ -84,6 +87,8 @@ def test_unknown_keys_fail_clearly(tmp_path: Path) -> None:
         ({"train": {"eval_seed": 1_000_010}}, r"train\.eval_seed = 1000010: .* overlap"),
         ({"env": {"config": {"action_type": "discrete"}}}, "needs env.config.action_type"),
         ({"env": {"config": {"decision_interval_s": 0}}}, "decision_interval_s = 0"),
+        ({"ppo": {"pretrain_steps": -1}}, r"ppo\.pretrain_steps = -1: must be >= 0"),
+        ({"ppo": {"pretrain_steps": 64, "actions": "native"}}, r"pretrain_steps = 64: cloning"),
     ],
 )
 def test_invalid_configs_name_the_field(change: dict[str, Any], message: str) -> None:
@@ -137,6 +142,61 @@ def test_multi_device_smoke_training_from_ppo_multi_yaml(tmp_path: Path) -> None
     assert env.num_envs == 2 * 3  # episodes x devices
     actions, _ = model.predict(env.reset(), deterministic=True)
     np.testing.assert_allclose(np.linalg.norm(actions, axis=1), 1.0, rtol=1e-5)
+
+
+def test_cloning_fits_the_greedy_waypoints() -> None:
+    config = tiny(pretrain_steps=1024, log_std_init=-1.0)
+    venv = make_vec_env(config.env, 8, seed=77, waypoints=True)
+    demos = greedy_demonstrations(venv, 1001, config.ppo.gamma)
+    assert demos.obs.shape == (1008, venv.observation_space.shape[0])  # 126 steps of 8 envs
+    assert np.abs(demos.actions).max() <= 1.0 and np.isfinite(demos.returns).all()
+    model = new_model(config, venv)
+
+    def error() -> float:
+        waypoints = (
+            model.policy.get_distribution(model.policy.obs_to_tensor(demos.obs)[0])
+            .distribution.mean.detach()
+            .numpy()
+        )
+        return float(np.median(np.linalg.norm(waypoints - demos.actions, axis=1)))
+
+    before = error()
+    losses = clone(model, demos, epochs=40, batch_size=128, vf_coef=0.5)
+    assert error() < 0.3 * before and losses["action_loss"] < 0.02
+
+
+def test_cell_actions_head_for_the_chosen_cell_and_clone_greedy() -> None:
+    config = tiny(actions="cell", pretrain_steps=1024)
+    venv = make_vec_env(config.env, 8, seed=77, waypoints=True, actions="cell")
+    geometry = venv.geometry
+    obs = venv.reset()
+    w, c = geometry.window_cells, len(geometry.block_x) - 1
+    assert venv.action_space.n == w * w + c * c
+    # the window's centre cell is the device's own; a block's centre lies inside the block
+    centre = geometry.waypoints(obs, np.full(8, (w // 2) * w + w // 2))
+    assert np.abs(centre - obs[:, :2]).max() * geometry.half_extent_m <= geometry.cell_m
+    xy = np.column_stack([geometry.centre_x_m, geometry.centre_y_m]) + geometry.half_extent_m * (
+        geometry.waypoints(obs, np.full(8, w * w + 5))
+    )
+    assert (geometry.action_of(obs, xy) == w * w + 5).all()
+    demos = greedy_demonstrations(venv, 1024, config.ppo.gamma)
+    assert demos.actions.dtype == np.int64 and demos.actions.max() < venv.action_space.n
+    model = new_model(config, venv)
+    assert isinstance(model.policy, CellPolicy)
+    clone(model, demos, epochs=100, batch_size=128, vf_coef=0.5)
+    agree = policy_actions(model, demos.obs) == demos.actions
+    assert agree.mean() > 0.9
+    commands, _ = model.predict(obs, deterministic=True)  # the env's own actions
+    assert commands.shape == (8, 2)
+
+
+def test_pretrained_run_evaluates_the_clone_first(tmp_path: Path) -> None:
+    config = tiny(total_timesteps=256, pretrain_steps=256, pretrain_rounds=2, pretrain_epochs=2)
+    train(config, tmp_path, progress=False)
+    cloned = json.loads((tmp_path / "meta.json").read_text())["segments"][0]["pretrained"]
+    assert cloned["decisions"] == 512 and {"action_loss", "round_1_mean_return"} <= set(cloned)
+    history = json.loads((tmp_path / "eval_history.json").read_text())
+    assert [h["timesteps"] for h in history] == [0, 256]  # the clone, then PPO's model
 
 
 def test_waypoint_commands_head_for_the_point_at_cruise_speed() -> None:
