@@ -19,24 +19,26 @@ env:
     cloud_seed: 0
     life_support_h: 72.0
 ppo:
-  actions: waypoint           # head for a point of the belief grid (agents/train.py)
+  actions: cell               # head for a cell of the observation's window or map (agents/cells.py)
   policy: MlpPolicy
   net_arch: [128, 128]        # separate policy and value MLPs
   activation: tanh
-  log_std_init: 0.0
   n_envs: 64
   n_steps: 256                # 16,384 decisions per rollout
   batch_size: 2048
   n_epochs: 5
-  learning_rate: 3.0e-4
-  learning_rate_final: 3.0e-5   # linear anneal: steadier late updates
+  learning_rate: 1.0e-4       # gentle: PPO refines the cloned policy rather than replaces it
+  learning_rate_final: 1.0e-5   # linear anneal: steadier late updates
   gamma: 0.995                # 200-decision (6.7 h) horizon: a 12 h ROV dive is 360 decisions
   gae_lambda: 0.95
   clip_range: 0.2
   ent_coef: 0.0
   vf_coef: 0.5
   max_grad_norm: 0.5
-  total_timesteps: 10000000   # ~15 min at ~11,500 steps/s on 2 cores
+  total_timesteps: 5000000    # ~10 min at ~9,000 steps/s, after ~2.5 min of cloning
+  pretrain_steps: 65536       # DAgger from the greedy search (agents/pretrain.py): decisions a round
+  pretrain_rounds: 4
+  pretrain_epochs: 10
   seed: 1000000               # training seeds start here, clear of `subsearch evaluate`'s
   device: cpu
 train:
