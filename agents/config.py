@@ -102,7 +102,7 @@ class PPOSection(Config):
     episodes (see :class:`RunSection`).
     """
 
-    actions: Literal["waypoint", "cell", "native"] = "waypoint"
+    actions: Literal["waypoint", "cell", "native"] = "cell"
     policy: Literal["MlpPolicy"] = "MlpPolicy"
     net_arch: tuple[int, ...] = bounded((128, 128), ge=1)
     activation: Literal["tanh", "relu"] = "tanh"
@@ -111,17 +111,17 @@ class PPOSection(Config):
     n_steps: int = bounded(256, ge=1)
     batch_size: int = bounded(2048, ge=2)
     n_epochs: int = bounded(5, ge=1)
-    learning_rate: float = bounded(3e-4, gt=0.0)
-    learning_rate_final: float | None = bounded(3e-5, gt=0.0)
+    learning_rate: float = bounded(1e-4, gt=0.0)
+    learning_rate_final: float | None = bounded(1e-5, gt=0.0)
     gamma: float = bounded(0.995, gt=0.0, le=1.0)
     gae_lambda: float = bounded(0.95, ge=0.0, le=1.0)
     clip_range: float = bounded(0.2, gt=0.0)
     ent_coef: float = bounded(0.0, ge=0.0)
     vf_coef: float = bounded(0.5, ge=0.0)
     max_grad_norm: float = bounded(0.5, gt=0.0)
-    total_timesteps: int = bounded(10_000_000, ge=1)
-    pretrain_steps: int = bounded(0, ge=0)
-    pretrain_rounds: int = bounded(3, ge=1)
+    total_timesteps: int = bounded(5_000_000, ge=1)
+    pretrain_steps: int = bounded(65_536, ge=0)
+    pretrain_rounds: int = bounded(4, ge=1)
     pretrain_epochs: int = bounded(10, ge=1)
     seed: int = bounded(1_000_000, ge=0)
     device: Literal["cpu", "cuda", "auto"] = "cpu"

@@ -77,6 +77,7 @@ __all__ = [
     "set_threads",
     "train",
     "waypoint_commands",
+    "wrap_actions",
 ]
 
 # the attribute of a saved model that carries its TrainConfig (SB3 saves it with the model)
@@ -170,11 +171,16 @@ def make_vec_env(
         venv = MultiSearchVecEnvSB3(
             n_envs, env.scenario, env.devices, env.n_targets, env.convoy, seed, **env.kwargs()
         )
-    if not waypoints or actions == "native":
-        return venv
+    return wrap_actions(venv, actions) if waypoints else venv
+
+
+def wrap_actions(venv: VecEnv, actions: str) -> VecEnv:
+    """``venv`` (a native SB3 VecEnv of the envs) with the actions of ``ppo.actions``."""
     if actions == "cell":
         return CellActions(venv, CellGeometry.of(search_setup(venv)))
-    return WaypointActions(venv)
+    if actions == "waypoint":
+        return WaypointActions(venv)
+    return venv
 
 
 def load_model(path: str | Path, device: str = "cpu") -> tuple[PPO, TrainConfig]:

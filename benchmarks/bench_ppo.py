@@ -7,8 +7,8 @@ Trains the config's PPO (no evaluation or checkpoints; from ``--model``'s weight
 that the devices search as a trained policy does rather than wander) and times, per
 iteration: the whole iteration (from one rollout's start to the next), the rollout, the
 native env's ``step_async`` + ``step_wait`` (the env's share), and within it the compiled
-engine step alone; the waypoint conversion is counted apart. The first iteration (kernel
-loading, torch warm-up) is dropped; figures are medians over the rest.
+engine step alone; the action conversion (cells or waypoints) is counted apart. The first
+iteration (kernel loading, torch warm-up) is dropped; figures are medians over the rest.
 """
 
 from __future__ import annotations
@@ -29,7 +29,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 
 from agents.config import DEFAULT_CONFIG, load_train_config
-from agents.train import WaypointActions, new_model, set_threads
+from agents.train import new_model, set_threads, wrap_actions
 from subsearch_env.envs import SubSearchVecEnvSB3
 
 
@@ -112,7 +112,7 @@ def main() -> None:
     # the adapter reaches the compiled step through its engine's advance: time it there
     adapter.engine.advance = kernel.wrap(adapter.engine.advance)
     native = TimedVecEnv(adapter)
-    outer = TimedVecEnv(WaypointActions(native) if p.actions == "waypoint" else native)
+    outer = TimedVecEnv(wrap_actions(native, p.actions))
     model = new_model(config, outer) if args.model is None else PPO.load(args.model, env=outer)
     clock = IterationClock({"env_s": native.watch, "outer_s": outer.watch, "kernel_s": kernel})
     # one extra iteration, dropped: the first loads the kernels and warms torch up
@@ -141,7 +141,7 @@ def main() -> None:
         "kernel_s": kernel_s,
         "kernel_share": kernel_s / iteration,
         "adapter_python_s": env - kernel_s,
-        "waypoint_wrapper_s": outer_s - env,
+        "action_wrapper_s": outer_s - env,
         "policy_and_buffer_s": rollout - outer_s,
         "training_steps_per_s": steps / iteration,
         "env_us_per_step": 1e6 * env / steps,

@@ -34,11 +34,13 @@ MULTI_CONFIG = Path(__file__).resolve().parents[1] / "configs" / "ppo_multi.yaml
 
 
 def tiny(total_timesteps: int = 2048, **ppo: Any) -> TrainConfig:
-    """The shipped config, shrunk to seconds: small cloud, 8 envs, short rollouts."""
+    """The shipped config (cell actions, cloning greedy first), shrunk to seconds: small
+    cloud, 8 envs, short rollouts, one round of 256 cloned decisions."""
     data = to_mapping(load_train_config())
     data["env"]["config"]["cloud_particles"] = 2000
+    shrunk = {"pretrain_steps": 256, "pretrain_rounds": 1, "pretrain_epochs": 1, **ppo}
     data["ppo"].update(
-        n_envs=8, n_steps=32, batch_size=128, n_epochs=1, total_timesteps=total_timesteps, **ppo
+        n_envs=8, n_steps=32, batch_size=128, n_epochs=1, total_timesteps=total_timesteps, **shrunk
     )
     data["train"].update(checkpoint_every_steps=512, eval_every_steps=1024, eval_episodes=4)
     return from_mapping(TrainConfig, data)
@@ -145,8 +147,8 @@ def test_multi_device_smoke_training_from_ppo_multi_yaml(tmp_path: Path) -> None
 
 
 def test_cloning_fits_the_greedy_waypoints() -> None:
-    config = tiny(pretrain_steps=1024, log_std_init=-1.0)
-    venv = make_vec_env(config.env, 8, seed=77, waypoints=True)
+    config = tiny(actions="waypoint", pretrain_steps=1024, log_std_init=-1.0)
+    venv = make_vec_env(config.env, 8, seed=77, waypoints=True, actions="waypoint")
     demos = greedy_demonstrations(venv, 1001, config.ppo.gamma)
     assert demos.obs.shape == (1008, venv.observation_space.shape[0])  # 126 steps of 8 envs
     assert np.abs(demos.actions).max() <= 1.0 and np.isfinite(demos.returns).all()
@@ -166,7 +168,7 @@ def test_cloning_fits_the_greedy_waypoints() -> None:
 
 
 def test_cell_actions_head_for_the_chosen_cell_and_clone_greedy() -> None:
-    config = tiny(actions="cell", pretrain_steps=1024)
+    config = tiny(actions="cell", pretrain_steps=1024, learning_rate=3e-4)
     venv = make_vec_env(config.env, 8, seed=77, waypoints=True, actions="cell")
     geometry = venv.geometry
     obs = venv.reset()
@@ -216,11 +218,11 @@ def test_smoke_training_saves_a_model_that_loads_and_evaluates(run_dir: Path) ->
     assert meta["segments"][-1]["status"] == "completed"
     assert load_train_config(run_dir / "config.yaml") == tiny()
     history = json.loads((run_dir / "eval_history.json").read_text())
-    assert [h["timesteps"] for h in history] == [1024, 2048]
+    assert [h["timesteps"] for h in history] == [0, 1024, 2048]  # the clone first
 
     model, config = load_model(run_dir / "model.zip")
     assert config == tiny() and model.num_timesteps == 2048
-    assert isinstance(model.policy, WaypointPolicy)
+    assert isinstance(model.policy, CellPolicy)
     # the saved model speaks the env's own actions: it drives the unwrapped env
     env = make_vec_env(config.env, 4, seed=123, waypoints=False)
     actions, _ = model.predict(env.reset(), deterministic=True)
@@ -241,7 +243,7 @@ def test_resume_continues_the_step_count(run_dir: Path) -> None:
     segments = json.loads((run_dir / "meta.json").read_text())["segments"]
     assert [(s["from_steps"], s["to_steps"]) for s in segments] == [(0, 2048), (2048, 3072)]
     history = json.loads((run_dir / "eval_history.json").read_text())
-    assert [h["timesteps"] for h in history] == [1024, 2048, 3072]
+    assert [h["timesteps"] for h in history] == [0, 1024, 2048, 3072]
 
 
 def test_runs_are_not_overwritten_and_resume_keeps_the_config(
@@ -251,7 +253,7 @@ def test_runs_are_not_overwritten_and_resume_keeps_the_config(
         train(tiny(), run_dir, progress=False)
     with pytest.raises(ConfigError, match="no checkpoint to resume from"):
         train(tiny(), tmp_path / "empty", resume=True, progress=False)
-    with pytest.raises(ConfigError, match=r"ppo\.learning_rate: 0\.0003 -> 0\.001"):
+    with pytest.raises(ConfigError, match=r"ppo\.learning_rate: 0\.0001 -> 0\.001"):
         train(tiny(learning_rate=1e-3), run_dir, resume=True, progress=False)
 
 

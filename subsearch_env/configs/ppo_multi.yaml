@@ -43,6 +43,7 @@ ppo:
   vf_coef: 0.5
   max_grad_norm: 0.5
   total_timesteps: 8000000    # device decisions
+  pretrain_steps: 0           # cloning greedy is single-device (agents/pretrain.py)
   seed: 1000000               # training seeds start here, clear of the evaluation's
   device: cpu
 train:
