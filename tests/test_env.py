@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import pickle
 import warnings
 
 import gymnasium as gym
@@ -57,6 +58,19 @@ def test_seeded_determinism() -> None:
     b = _rollout(SubSearchEnv(**FAST), 5, 200)
     for x, y in zip(a, b):
         np.testing.assert_equal(x, y)
+
+
+def test_a_pickled_env_goes_on_exactly_as_the_original() -> None:
+    env = SubSearchEnv(**FAST)
+    env.reset(seed=4)
+    for _ in range(3):
+        env.step(np.array([1.0, 0.5]))
+    twin = pickle.loads(pickle.dumps(env))
+    for _ in range(20):
+        a, b = env.step(np.array([0.3, 1.0])), twin.step(np.array([0.3, 1.0]))
+        np.testing.assert_equal(a[:4], b[:4])
+        if a[2] or a[3]:
+            break
 
 
 def test_vector_env_equals_single_envs() -> None:

@@ -643,12 +643,16 @@ def _look_up(
 
 
 @_inline
-def _retire_lane(
-    lane: int, state: int, reached: float, final: np.ndarray, status: np.ndarray,
-    t_rest: np.ndarray, steps: np.ndarray, c: Constants, lane_state: np.ndarray,
-    particle: np.ndarray, step: np.ndarray,
+def _recycle_lane(
+    lane: int, state: int, reached: float, queued: int, hi: int, final: np.ndarray,
+    status: np.ndarray, t_rest: np.ndarray, steps: np.ndarray, forcing: np.ndarray,
+    depth_m: np.ndarray, c: Constants, root: np.uint64, first_index: int,
+    lane_state: np.ndarray, history: np.ndarray, lane_forcing: np.ndarray, t: np.ndarray,
+    next_step_s: np.ndarray, step: np.ndarray, key: np.ndarray, particle: np.ndarray,
+    on_bed: np.ndarray, depth: np.ndarray,
 ) -> int:  # fmt: skip
-    """Write the lane's particle out (at rest, or still moving at max_time_s); returns 1."""
+    """Write the lane's particle out (at rest, or still moving at max_time_s) and load the
+    next queued one, if any; returns the next queued particle."""
     n = particle[lane]
     for i in range(6):
         final[n, i] = lane_state[i, lane]
@@ -656,7 +660,13 @@ def _retire_lane(
     t_rest[n] = reached if state != STATUS_MOVING else c.max_time_s
     steps[n] = step[lane]
     particle[lane] = -1
-    return 1
+    if queued < hi:
+        _load_lane(
+            lane, queued, final, forcing, depth_m, c, root, first_index, lane_state, history,
+            lane_forcing, t, next_step_s, step, key, particle, on_bed, depth,
+        )  # fmt: skip
+        queued += 1
+    return queued
 
 
 @_jit
@@ -703,16 +713,14 @@ def _drift_block(
     looked_up = np.zeros(LANES, dtype=np.bool_)  # tables and start hold this step's
     s = np.empty(6)
     queued = lo
-    busy = 0
-    for lane in range(LANES):
-        if queued < hi:
-            _load_lane(
-                lane, queued, final, forcing, depth_m, c, root, first_index, lane_state, history,
-                lane_forcing, t, next_step_s, step, key, particle, on_bed, depth,
-            )  # fmt: skip
-            queued += 1
-            busy += 1
-    while busy > 0:
+    for lane in range(min(LANES, hi - lo)):
+        _load_lane(
+            lane, queued, final, forcing, depth_m, c, root, first_index, lane_state, history,
+            lane_forcing, t, next_step_s, step, key, particle, on_bed, depth,
+        )  # fmt: skip
+        queued += 1
+    retired = 0
+    while retired < hi - lo:
         for lane in range(LANES):
             free[lane] = False
             n = particle[lane]
@@ -745,14 +753,12 @@ def _drift_block(
             t[lane] += dt[lane]
             step[lane] += 1
             if state != STATUS_MOVING or t[lane] >= c.max_time_s:
-                busy -= _retire_lane(lane, state, reached, final, status, t_rest, steps, c,
-                                     lane_state, particle, step)  # fmt: skip
-                if queued < hi:
-                    _load_lane(lane, queued, final, forcing, depth_m, c, root, first_index,
-                               lane_state, history, lane_forcing, t, next_step_s, step, key,
-                               particle, on_bed, depth)  # fmt: skip
-                    queued += 1
-                    busy += 1
+                retired += 1
+                queued = _recycle_lane(
+                    lane, state, reached, queued, hi, final, status, t_rest, steps, forcing,
+                    depth_m, c, root, first_index, lane_state, history, lane_forcing, t,
+                    next_step_s, step, key, particle, on_bed, depth,
+                )  # fmt: skip
         for lane in range(LANES):  # vectorised: no calls, no early exits
             w = (tables[0, lane], tables[1, lane], tables[2, lane], tables[3, lane],
                  tables[4, lane])  # fmt: skip
@@ -784,14 +790,12 @@ def _drift_block(
             if looked_up[lane]:  # the next step's tables, while the particle is at hand
                 _look_up(lane, lane_state, depth, start, tables, density, currents, c)
             if state != STATUS_MOVING or t_next >= c.max_time_s:
-                busy -= _retire_lane(lane, state, t_next, final, status, t_rest, steps, c,
-                                     lane_state, particle, step)  # fmt: skip
-                if queued < hi:
-                    _load_lane(lane, queued, final, forcing, depth_m, c, root, first_index,
-                               lane_state, history, lane_forcing, t, next_step_s, step, key,
-                               particle, on_bed, depth)  # fmt: skip
-                    queued += 1
-                    busy += 1
+                retired += 1
+                queued = _recycle_lane(
+                    lane, state, t_next, queued, hi, final, status, t_rest, steps, forcing,
+                    depth_m, c, root, first_index, lane_state, history, lane_forcing, t,
+                    next_step_s, step, key, particle, on_bed, depth,
+                )  # fmt: skip
 
 
 @numba.njit(cache=True, parallel=True, fastmath=True, error_model="numpy")

@@ -227,6 +227,14 @@ class SearchEngine:
         self._step = self._kernel.overloads[key].entry_point
         return ok
 
+    def __getstate__(self) -> dict[str, Any]:
+        # compiled code does not pickle; a restored engine dispatches its first step again
+        return {**self.__dict__, "_step": None}
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        self.__dict__.update(state)
+        self._step = self._dispatch_once
+
     def reset(
         self, mask: np.ndarray, rngs: np.random.Generator | Sequence[np.random.Generator]
     ) -> np.ndarray:
