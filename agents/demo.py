@@ -19,7 +19,7 @@ from subsearch_env import load_scenario, simulate_drift
 from subsearch_env.drift.plot import plot_drift
 from subsearch_env.search.devices import rank_devices
 
-from .evaluation import evaluate
+from .evaluation import evaluate, short_name
 
 __all__ = ["SHIPPED_PPO", "add_arguments", "run", "run_demo"]
 
@@ -71,10 +71,10 @@ def run_demo(out: Path, *, particles: int = 100_000, episodes: int = 500, seed: 
     print("headline (restricted mean time-to-find over the device's horizon; x circular):")
     for name, figures in headline.items():
         print(
-            f"   {name:>18}: {figures['restricted_mean_h']:5.2f} h "
+            f"   {short_name(name):>22}: {figures['restricted_mean_h']:5.2f} h "
             f"({figures['vs_circular']:.2f}x), found by 24 h {figures['found_by_24h']:.0%}"
         )
-    print(f"   {'Stone bound':>18}: >= {bound['mean_time_h']:.2f} h")
+    print(f"   {'Stone bound':>22}: >= {bound['mean_time_h']:.2f} h")
     return headline
 
 

@@ -591,9 +591,7 @@ def plot_pt(report: dict[str, Any], path: Path) -> None:
     hours = np.array(report["time_grid_h"])
     fig, ax = plt.subplots(figsize=(8, 5))
     for name, p in report["policies"].items():
-        kind, _, model = name.partition(":")
-        label = f"{kind}: {Path(model).name}" if model else name  # a model by its file name
-        (line,) = ax.plot(hours, p["pt"], label=label, lw=1.5)
+        (line,) = ax.plot(hours, p["pt"], label=short_name(name), lw=1.5)
         ax.fill_between(hours, *p["pt_ci95"], color=line.get_color(), alpha=0.2, lw=0)
     ax.plot(hours, report["stone_bound"]["pt"], "k--", lw=1.5, label="Stone bound P*")
     analytic = report["analytic_circular"]["pt"]
@@ -672,6 +670,12 @@ def _check_spaces(name: str, model: Any, observation_space: Any, action_space: A
                 f"policy {name!r}: incompatible with this env: the model's {what} space is "
                 f"{theirs}, the env's {ours}"
             )
+
+
+def short_name(policy: str) -> str:
+    """A policy's name for plots and tables: a model by its file name (``ppo: model.zip``)."""
+    kind, _, model = policy.partition(":")
+    return f"{kind}: {Path(model).name}" if model else policy
 
 
 def _load_ppo(name: str, observation_space: Any, action_space: Any) -> Any:
