@@ -13,15 +13,21 @@ env; step counts are device decisions), and keeps the run in ``out_dir``:
   versions and one entry per training segment;
 - ``eval_history.json``: every held-out evaluation; ``tensorboard/``: the logs.
 
-Actions. With ``ppo.actions = "waypoint"`` (the default) the policy names a point to head for,
-in the observation's own frame (grid half-extents from the belief grid's centre, (north,
-east), in [-1, 1] so it always lies over the belief), and the device runs toward it at cruise
-speed for the decision interval. The untrained policy's mean action, the grid's centre, thus
-takes the device from the host ship to the drift cloud at once; with the env's own velocity
-actions a random policy wanders near the ship and never reaches the cloud 2.5 km away, and PPO
-learns nothing (see docs/benchmarks.md). The model's ``predict`` turns its waypoints into the
-env's velocity commands (:class:`WaypointPolicy`), so a saved model drives SubSearch-v0 as any
-SB3 model does: ``PPO.load("model.zip").predict(obs)``.
+Actions. The device always heads for a point of the belief at cruise speed for the decision
+interval; the policy names it:
+- ``ppo.actions = "cell"`` (the default): as one of the cells its observation shows
+  (:mod:`agents.cells`);
+- ``"waypoint"``: as a point in the observation's own frame, in grid half-extents from the
+  belief grid's centre, (north, east), in [-1, 1] so that it always lies over the belief. The
+  untrained policy's mean waypoint, the grid's centre, takes the device from the host ship to
+  the drift cloud at once.
+
+With the env's own velocity actions, a random policy wanders near the ship and never reaches
+the cloud 2.5 km away, and PPO learns nothing (see docs/benchmarks.md). ``ppo.pretrain_steps``
+first clones the greedy search into the policy (:mod:`agents.pretrain`). A model's
+``predict`` turns its cells or waypoints into the env's velocity commands
+(:class:`~agents.cells.CellPolicy`, :class:`WaypointPolicy`), so a saved model drives
+SubSearch-v0 as any SB3 model does: ``PPO.load("model.zip").predict(obs)``.
 """
 
 from __future__ import annotations
