@@ -19,10 +19,11 @@ from typing import Any
 
 import numpy as np
 from gymnasium import spaces
-from stable_baselines3.common.policies import ActorCriticPolicy
-from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
+from stable_baselines3.common.vec_env import VecEnv
 
 from baselines.base import SearchSetup
+
+from .actions import CommandActions, CommandPolicy, waypoint_commands
 
 __all__ = ["CellActions", "CellGeometry", "CellPolicy"]
 
@@ -99,43 +100,23 @@ class CellGeometry:
         return np.where(in_window, di * w + dj, w * w + bx * n_by + by)
 
 
-def cell_commands(obs: np.ndarray, actions: np.ndarray, geometry: CellGeometry) -> np.ndarray:
-    """Velocity commands (N, 2) toward the chosen cells' centres."""
-    from .train import waypoint_commands  # train imports this module
-
-    return waypoint_commands(obs, geometry.waypoints(obs, actions))
-
-
-class CellActions(VecEnvWrapper):
+class CellActions(CommandActions):
     """A SubSearch-v0 SB3 VecEnv whose actions are cells of the observation (module docstring)."""
 
     def __init__(self, venv: VecEnv, geometry: CellGeometry) -> None:
         super().__init__(venv, action_space=spaces.Discrete(geometry.n_actions))
         self.geometry = geometry
-        self._obs = np.zeros((venv.num_envs, *venv.observation_space.shape), dtype=np.float32)
 
-    def reset(self) -> np.ndarray:
-        self._obs = self.venv.reset()
-        return self._obs
-
-    def step_async(self, actions: np.ndarray) -> None:
-        self.venv.step_async(cell_commands(self._obs, actions, self.geometry))
-
-    def step_wait(self):  # noqa: ANN201 - SB3's VecEnvStepReturn
-        obs, rewards, dones, infos = self.venv.step_wait()
-        self._obs = obs
-        return obs, rewards, dones, infos
+    def commands(self, obs: np.ndarray, actions: np.ndarray) -> np.ndarray:
+        return waypoint_commands(obs, self.geometry.waypoints(obs, actions))
 
 
-class CellPolicy(ActorCriticPolicy):
+class CellPolicy(CommandPolicy):
     """An MLP actor-critic over cell actions whose ``predict`` returns velocity commands.
 
     ``cells``: the :class:`CellGeometry` as a dict (a policy keyword, so the saved model
     carries it).
     """
-
-    # what predict returns: the env's velocity commands
-    env_action_space = spaces.Box(-1.0, 1.0, (2,), dtype=np.float32)
 
     def __init__(self, *args: Any, cells: dict[str, Any], **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
@@ -150,15 +131,5 @@ class CellPolicy(ActorCriticPolicy):
     def _get_constructor_parameters(self) -> dict[str, Any]:
         return {**super()._get_constructor_parameters(), "cells": self.cells}
 
-    def predict(
-        self,
-        observation: np.ndarray,
-        state: tuple[np.ndarray, ...] | None = None,
-        episode_start: np.ndarray | None = None,
-        deterministic: bool = False,
-    ) -> tuple[np.ndarray, tuple[np.ndarray, ...] | None]:
-        chosen, state = super().predict(observation, state, episode_start, deterministic)
-        obs = np.asarray(observation, dtype=np.float32)
-        if obs.ndim == 1:
-            return cell_commands(obs[None], np.atleast_1d(chosen), self.geometry)[0], state
-        return cell_commands(obs, chosen, self.geometry), state
+    def commands(self, obs: np.ndarray, actions: np.ndarray) -> np.ndarray:
+        return waypoint_commands(obs, self.geometry.waypoints(obs, actions))

@@ -52,13 +52,14 @@ from stable_baselines3.common.callbacks import BaseCallback, CallbackList
 from stable_baselines3.common.logger import configure
 from stable_baselines3.common.policies import ActorCriticPolicy
 from stable_baselines3.common.utils import LinearSchedule
-from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
+from stable_baselines3.common.vec_env import VecEnv
 
 import subsearch_env
 from baselines.base import search_setup
 from subsearch_env.config import ConfigError, from_mapping, to_mapping
 from subsearch_env.envs import MultiSearchVecEnvSB3, SubSearchVecEnvSB3
 
+from .actions import CommandActions, CommandPolicy, waypoint_commands
 from .callbacks import (
     Checkpointer,
     EpisodeStats,
@@ -90,7 +91,6 @@ __all__ = [
 CONFIG_ATTRIBUTE = "subsearch_train_config"
 # only these may change when a run is resumed: how long it runs and how it is kept
 RESUMABLE_CHANGES = ("ppo.total_timesteps", "train.")
-AT_WAYPOINT = 1e-6  # grid half-extents
 _ACTIVATIONS = {"tanh": torch.nn.Tanh, "relu": torch.nn.ReLU}
 
 
@@ -102,64 +102,18 @@ class TrainingInterrupted(KeyboardInterrupt):
         self.checkpoint = checkpoint
 
 
-def waypoint_commands(obs: np.ndarray, waypoints: np.ndarray) -> np.ndarray:
-    """Velocity commands (N, 2) of unit norm toward ``waypoints`` (N, 2), from ``obs`` (N, D).
+class WaypointActions(CommandActions):
+    """A SubSearch-v0 SB3 VecEnv whose actions are waypoints (module docstring)."""
 
-    Both positions are in the observation's frame (features 0 and 1: grid half-extents from
-    the belief grid's centre); a device already at its waypoint (within ``AT_WAYPOINT``, a few
-    millimetres: the float32 observation's resolution) holds (zero command).
-    """
-    offset = np.asarray(waypoints, dtype=np.float64) - obs[:, :2]
-    norm = np.linalg.norm(offset, axis=1, keepdims=True)
-    return np.divide(offset, norm, out=np.zeros_like(offset), where=norm > AT_WAYPOINT).astype(
-        np.float32
-    )
+    def commands(self, obs: np.ndarray, actions: np.ndarray) -> np.ndarray:
+        return waypoint_commands(obs, actions)
 
 
-class WaypointActions(VecEnvWrapper):
-    """A SubSearch-v0 SB3 VecEnv whose actions are waypoints (module docstring).
+class WaypointPolicy(CommandPolicy):
+    """An MLP actor-critic over waypoints whose ``predict`` returns the env's velocity commands."""
 
-    It keeps each env's latest observation (after an autoreset, the new episode's first) to
-    turn the next waypoint into a velocity command.
-    """
-
-    def __init__(self, venv: VecEnv) -> None:
-        super().__init__(venv)
-        self._obs = np.zeros((venv.num_envs, *venv.observation_space.shape), dtype=np.float32)
-
-    def reset(self) -> np.ndarray:
-        self._obs = self.venv.reset()
-        return self._obs
-
-    def step_async(self, actions: np.ndarray) -> None:
-        self.venv.step_async(waypoint_commands(self._obs, actions))
-
-    def step_wait(self):  # noqa: ANN201 - SB3's VecEnvStepReturn
-        obs, rewards, dones, infos = self.venv.step_wait()
-        self._obs = obs
-        return obs, rewards, dones, infos
-
-
-class WaypointPolicy(ActorCriticPolicy):
-    """An MLP actor-critic over waypoints whose ``predict`` returns the env's velocity commands.
-
-    Training samples waypoints through ``forward`` (the env is wrapped in
-    :class:`WaypointActions`); inference goes through ``predict``, which converts, so the
-    saved model drives the unwrapped env.
-    """
-
-    def predict(
-        self,
-        observation: np.ndarray,
-        state: tuple[np.ndarray, ...] | None = None,
-        episode_start: np.ndarray | None = None,
-        deterministic: bool = False,
-    ) -> tuple[np.ndarray, tuple[np.ndarray, ...] | None]:
-        waypoints, state = super().predict(observation, state, episode_start, deterministic)
-        obs = np.asarray(observation, dtype=np.float32)
-        if obs.ndim == 1:  # one observation, one action, as SB3's predict takes them
-            return waypoint_commands(obs[None], waypoints[None])[0], state
-        return waypoint_commands(obs, waypoints), state
+    def commands(self, obs: np.ndarray, actions: np.ndarray) -> np.ndarray:
+        return waypoint_commands(obs, actions)
 
 
 def make_vec_env(
