@@ -48,6 +48,10 @@ class CommandActions(VecEnvWrapper):
     def commands(self, obs: np.ndarray, actions: np.ndarray) -> np.ndarray:
         """Velocity commands (N, 2) for ``actions`` taken at ``obs`` (N, D)."""
 
+    @abstractmethod
+    def action_toward(self, obs: np.ndarray, aim_xy: np.ndarray) -> np.ndarray:
+        """The actions (N, ...) that come nearest to heading for ``aim_xy`` (N, 2), metres."""
+
     def reset(self) -> np.ndarray:
         self._obs = self.venv.reset()
         return self._obs

@@ -110,6 +110,9 @@ class CellActions(CommandActions):
     def commands(self, obs: np.ndarray, actions: np.ndarray) -> np.ndarray:
         return waypoint_commands(obs, self.geometry.waypoints(obs, actions))
 
+    def action_toward(self, obs: np.ndarray, aim_xy: np.ndarray) -> np.ndarray:
+        return self.geometry.action_of(obs, aim_xy)
+
 
 class CellPolicy(CommandPolicy):
     """An MLP actor-critic over cell actions whose ``predict`` returns velocity commands.

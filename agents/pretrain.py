@@ -30,12 +30,11 @@ import numpy as np
 import torch
 from gymnasium import spaces
 from stable_baselines3 import PPO
-from stable_baselines3.common.vec_env import VecEnv
 
 from baselines.base import search_setup
 from baselines.greedy import GreedyBelief
 
-from .cells import CellActions
+from .actions import CommandActions
 
 __all__ = ["Demonstrations", "clone", "dagger", "greedy_demonstrations", "policy_actions", "pool"]
 
@@ -61,31 +60,25 @@ def policy_actions(model: PPO, obs: np.ndarray) -> np.ndarray:
 
 
 def greedy_demonstrations(
-    venv: VecEnv, n_decisions: int, gamma: float, driver: PPO | None = None
+    venv: CommandActions, n_decisions: int, gamma: float, driver: PPO | None = None
 ) -> Demonstrations:
     """Greedy's choices on ``venv`` (a SubSearch SB3 VecEnv wrapped in waypoint or cell
     actions) for about ``n_decisions`` decisions in all (a whole number of steps of every
     env), with greedy or, given, ``driver``'s deterministic policy choosing where to go."""
-    greedy = GreedyBelief(search_setup(venv.unwrapped))
-    setup = greedy.setup
-    cells = isinstance(venv, CellActions)
+    greedy = GreedyBelief(search_setup(venv))
     n_envs = venv.num_envs
     n_steps = max(1, -(-n_decisions // n_envs))
     obs_size = venv.observation_space.shape[0]
     all_obs = np.empty((n_steps, n_envs, obs_size), dtype=np.float32)
-    chosen = np.empty((n_steps, n_envs), np.int64) if cells else np.empty((n_steps, n_envs, 2))
+    space = venv.action_space
+    chosen = np.empty((n_steps, n_envs, *space.shape), dtype=space.dtype)
     rewards = np.empty((n_steps, n_envs))
     dones = np.empty((n_steps, n_envs), dtype=bool)
     obs = venv.reset()
     running = np.zeros(n_envs)
     finished: list[float] = []
     for t in range(n_steps):
-        xy, _ = setup.decode(obs)
-        aim = greedy.aim(xy, obs)
-        if cells:
-            chosen[t] = venv.geometry.action_of(obs, aim)
-        else:
-            chosen[t] = (aim - setup.grid_centre_xy) / setup.half_extent_m
+        chosen[t] = venv.action_toward(obs, greedy.aim(greedy.setup.decode(obs)[0], obs))
         all_obs[t] = obs
         driven = chosen[t] if driver is None else policy_actions(driver, obs)
         obs, rewards[t], dones[t], _ = venv.step(driven)
@@ -113,7 +106,7 @@ def pool(rounds: list[Demonstrations]) -> Demonstrations:
 
 
 def dagger(
-    model: PPO, venv: VecEnv, n_decisions: int, rounds: int, epochs: int
+    model: PPO, venv: CommandActions, n_decisions: int, rounds: int, epochs: int
 ) -> dict[str, float]:
     """Clone the greedy search into ``model`` by DAgger (module docstring): ``rounds`` rounds
     of ``n_decisions`` decisions each. Returns the last fit's losses and the rounds' figures."""

@@ -105,8 +105,16 @@ class TrainingInterrupted(KeyboardInterrupt):
 class WaypointActions(CommandActions):
     """A SubSearch-v0 SB3 VecEnv whose actions are waypoints (module docstring)."""
 
+    def __init__(self, venv: VecEnv) -> None:
+        super().__init__(venv)
+        setup = search_setup(venv, agent=0)  # the frame is the grid's, every device's alike
+        self._centre_xy, self._half_extent_m = setup.grid_centre_xy, setup.half_extent_m
+
     def commands(self, obs: np.ndarray, actions: np.ndarray) -> np.ndarray:
         return waypoint_commands(obs, actions)
+
+    def action_toward(self, obs: np.ndarray, aim_xy: np.ndarray) -> np.ndarray:
+        return ((aim_xy - self._centre_xy) / self._half_extent_m).astype(np.float32)
 
 
 class WaypointPolicy(CommandPolicy):
@@ -116,13 +124,11 @@ class WaypointPolicy(CommandPolicy):
         return waypoint_commands(obs, actions)
 
 
-def make_vec_env(
-    env: EnvSection, n_envs: int, seed: int, waypoints: bool, actions: str = "waypoint"
-) -> VecEnv:
+def make_vec_env(env: EnvSection, n_envs: int, seed: int, actions: str = "native") -> VecEnv:
     """The native SB3 VecEnv of ``n_envs`` episodes of ``env`` (episode i seeded ``seed + i``):
-    SubSearch-v0's, or with ``env.devices`` the multi-device env's. With ``waypoints`` its
-    actions are those of ``actions`` (``ppo.actions``: waypoints, or cells of a single
-    device's observation), else the env's own."""
+    SubSearch-v0's, or with ``env.devices`` the multi-device env's, taking the actions of
+    ``actions`` (``ppo.actions``: the env's own, waypoints, or cells of one device's
+    observation)."""
     if env.devices is None:
         venv: VecEnv = SubSearchVecEnvSB3(n_envs, env.scenario, seed, **env.kwargs())
     else:
@@ -131,7 +137,7 @@ def make_vec_env(
         venv = MultiSearchVecEnvSB3(
             n_envs, env.scenario, env.devices, env.n_targets, env.convoy, seed, **env.kwargs()
         )
-    return wrap_actions(venv, actions) if waypoints else venv
+    return wrap_actions(venv, actions)
 
 
 def wrap_actions(venv: VecEnv, actions: str) -> VecEnv:
@@ -312,8 +318,7 @@ def train(
     set_threads(config.train.torch_threads, config.train.env_threads)
 
     p, run = config.ppo, config.train
-    waypoints = p.actions != "native"
-    venv = make_vec_env(config.env, p.n_envs, p.seed, waypoints, p.actions)
+    venv = make_vec_env(config.env, p.n_envs, p.seed, p.actions)
     started = time.perf_counter()
     started_at = dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds")
     pretrained: dict[str, Any] = {}
@@ -334,7 +339,7 @@ def train(
         out_dir / "checkpoints", run.checkpoint_every_steps, run.keep_checkpoints
     )
     evaluation = HeldOutEval(
-        make_vec_env(config.env, run.eval_episodes, run.eval_seed, waypoints=False),
+        make_vec_env(config.env, run.eval_episodes, run.eval_seed),
         run.eval_seed,
         run.eval_every_steps,
         out_dir / "eval_history.json",

@@ -301,7 +301,7 @@ def test_a_cell_action_model_drives_any_grid_through_its_observation(tmp_path: P
             "ppo": {"actions": "cell", "n_envs": 2, "batch_size": 64},
         },
     )
-    venv = make_vec_env(config.env, 2, seed=0, waypoints=True, actions="cell")
+    venv = make_vec_env(config.env, 2, seed=0, actions="cell")
     model_path = tmp_path / "cells.zip"
     new_model(config, venv).save(model_path)
     coarse = SubSearchVectorEnv(2, cloud_particles=2000, belief={"cell_m": 150.0})

@@ -264,7 +264,7 @@ def test_shared_policy_ppo_trains_from_ppo_multi_yaml_and_is_evaluated_as_a_team
     data["ppo"].update(n_envs=8, n_steps=64, batch_size=256, n_epochs=2, total_timesteps=4608)
     train_config = from_mapping(TrainConfig, data)  # the shipped file, shrunk, is valid
     ppo, spec = train_config.ppo, train_config.env
-    vec = make_vec_env(spec, ppo.n_envs, ppo.seed, waypoints=True)  # what `subsearch train` uses
+    vec = make_vec_env(spec, ppo.n_envs, ppo.seed, ppo.actions)  # what `subsearch train` uses
     assert isinstance(vec.unwrapped, MultiSearchVecEnvSB3) and vec.num_envs == 8 * 3
     model = new_model(train_config, vec)
     before = [p.detach().clone() for p in model.policy.parameters()]

@@ -140,7 +140,7 @@ def test_multi_device_smoke_training_from_ppo_multi_yaml(tmp_path: Path) -> None
     history = json.loads((tmp_path / "eval_history.json").read_text())
     assert [(h["timesteps"], h["episodes"]) for h in history] == [(2304, 2)]  # team episodes
     assert 0.0 <= history[0]["success_rate"] <= 1.0 and history[0]["mean_return"] < 0.0
-    env = make_vec_env(loaded.env, 2, seed=123, waypoints=False)
+    env = make_vec_env(loaded.env, 2, seed=123)
     assert env.num_envs == 2 * 3  # episodes x devices
     actions, _ = model.predict(env.reset(), deterministic=True)
     np.testing.assert_allclose(np.linalg.norm(actions, axis=1), 1.0, rtol=1e-5)
@@ -148,7 +148,7 @@ def test_multi_device_smoke_training_from_ppo_multi_yaml(tmp_path: Path) -> None
 
 def test_cloning_fits_the_greedy_waypoints() -> None:
     config = tiny(actions="waypoint", pretrain_steps=1024, log_std_init=-1.0)
-    venv = make_vec_env(config.env, 8, seed=77, waypoints=True, actions="waypoint")
+    venv = make_vec_env(config.env, 8, seed=77, actions="waypoint")
     demos = greedy_demonstrations(venv, 1001, config.ppo.gamma)
     assert demos.obs.shape == (1008, venv.observation_space.shape[0])  # 126 steps of 8 envs
     assert np.abs(demos.actions).max() <= 1.0 and np.isfinite(demos.returns).all()
@@ -169,7 +169,7 @@ def test_cloning_fits_the_greedy_waypoints() -> None:
 
 def test_cell_actions_head_for_the_chosen_cell_and_clone_greedy() -> None:
     config = tiny(actions="cell", pretrain_steps=1024, learning_rate=3e-4)
-    venv = make_vec_env(config.env, 8, seed=77, waypoints=True, actions="cell")
+    venv = make_vec_env(config.env, 8, seed=77, actions="cell")
     geometry = venv.geometry
     obs = venv.reset()
     w, c = geometry.window_cells, len(geometry.block_x) - 1
@@ -224,7 +224,7 @@ def test_smoke_training_saves_a_model_that_loads_and_evaluates(run_dir: Path) ->
     assert config == tiny() and model.num_timesteps == 2048
     assert isinstance(model.policy, CellPolicy)
     # the saved model speaks the env's own actions: it drives the unwrapped env
-    env = make_vec_env(config.env, 4, seed=123, waypoints=False)
+    env = make_vec_env(config.env, 4, seed=123)
     actions, _ = model.predict(env.reset(), deterministic=True)
     np.testing.assert_allclose(np.linalg.norm(actions, axis=1), 1.0, rtol=1e-5)
     single, _ = model.predict(env.reset()[0], deterministic=True)
