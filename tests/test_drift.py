@@ -100,6 +100,26 @@ def test_never_below_the_seafloor_and_glides_downslope(ionian) -> None:
     assert glided.final_m[:, 2].mean() > held.final_m[:, 2].mean() + 5.0
 
 
+@pytest.mark.parametrize("name", ["ionian", "caribbean"])
+def test_seabed_slope_bounds_hold_between_any_two_points(name) -> None:
+    """The lanes skip the seabed lookup while a clearance bound, summed from these slopes,
+    keeps a particle above the log layer: the bound must hold for any two points."""
+    scenario = load_scenario(name)
+    ocean = build_ocean(scenario)
+    c = drift_params(scenario, ocean).const
+    rng = np.random.default_rng(0)
+    (x_lo, x_hi), (y_lo, y_hi) = ocean.extent_m[:2], ocean.extent_m[2:]
+    p = rng.uniform((x_lo, y_lo), (x_hi, y_hi), (20000, 2))
+    q = p + rng.normal(0.0, 2000.0, p.shape)  # near pairs, where steep slopes matter
+    q = np.clip(q, (x_lo, y_lo), (x_hi, y_hi))
+    rise = np.abs(ocean.depth_at(q[:, 0], q[:, 1]) - ocean.depth_at(p[:, 0], p[:, 1]))
+    bound = c.seabed_slope_x * np.abs(q[:, 0] - p[:, 0]) + c.seabed_slope_y * np.abs(
+        q[:, 1] - p[:, 1]
+    )
+    assert np.all(rise <= bound + 1e-6)
+    assert np.max(rise / np.maximum(bound, 1e-9)) > 0.5  # and it is not vacuous
+
+
 def test_same_seed_same_bits_and_chunking_changes_nothing(ionian) -> None:
     a = simulate_drift(ionian, 3000, seed=7, n_trajectories=3)
     b = simulate_drift(ionian, 3000, seed=7, n_trajectories=3)

@@ -42,6 +42,7 @@ KINEMATIC_VISCOSITY_M2PS = 1.35e-6  # seawater near 13 C, the deep Mediterranean
 STATUS_MOVING, STATUS_SEAFLOOR, STATUS_NEUTRAL, STATUS_SURFACED, STATUS_LEFT_GRID = 0, 1, 2, 3, 4
 STATUS_NAMES = ("moving", "seafloor", "neutral", "surfaced", "left_grid")
 NO_HISTORY = (0.0,) * 8  # a free step's environment history (see _free_step): none yet
+CLEARANCE_MARGIN_M = 1.0  # beyond the rounding of a clearance bound summed over many steps
 
 
 class Constants(NamedTuple):
@@ -52,6 +53,8 @@ class Constants(NamedTuple):
     grid_dx_m: float  # node spacing north
     grid_y0_m: float
     grid_dy_m: float  # node spacing east
+    seabed_slope_x: float  # max |d depth / dx| of the bathymetry: how fast the seabed can rise
+    seabed_slope_y: float  # max |d depth / dy|
     table_dz_m: float  # depth step of the current tables
     density_x0_m: float  # density column (0, 0) is at (density_x0_m, density_y0_m)
     density_dx_m: float  # column spacing north (a single column: any value)
@@ -130,14 +133,24 @@ def forcing_row(forcing: np.ndarray, n: int) -> tuple:
 
 
 @_inline
+def _grid_position(
+    x: float, y: float, depth_m: np.ndarray, c: Constants
+) -> tuple[float, float, bool]:
+    """(x, y) in bathymetry node units, and whether it lies inside the grid."""
+    fi = (x - c.grid_x0_m) * (1.0 / c.grid_dx_m)
+    fj = (y - c.grid_y0_m) * (1.0 / c.grid_dy_m)
+    n_x, n_y = depth_m.shape
+    return fi, fj, 0.0 <= fi <= n_x - 1.0 and 0.0 <= fj <= n_y - 1.0
+
+
+@_inline
 def seabed(
     x: float, y: float, depth_m: np.ndarray, c: Constants
 ) -> tuple[float, float, float, bool]:
     """(depth_m, d depth/dx, d depth/dy, inside grid) by bilinear interpolation at (x, y)."""
-    fi = (x - c.grid_x0_m) * (1.0 / c.grid_dx_m)
-    fj = (y - c.grid_y0_m) * (1.0 / c.grid_dy_m)
+    fi, fj, inside = _grid_position(x, y, depth_m, c)
     n_x, n_y = depth_m.shape
-    if not (0.0 <= fi <= n_x - 1.0 and 0.0 <= fj <= n_y - 1.0):
+    if not inside:
         return 0.0, 0.0, 0.0, False
     i = min(int(fi), n_x - 2)
     j = min(int(fj), n_y - 2)
@@ -495,6 +508,19 @@ def _at_neutral_buoyancy(
 
 
 @_inline
+def _rest_status(
+    t_next: float, x: float, y: float, z: float, w: float, density: np.ndarray, c: Constants
+) -> int:
+    """STATUS_NEUTRAL, STATUS_SURFACED or STATUS_MOVING for a particle off the seabed."""
+    if _at_neutral_buoyancy(t_next, x, y, z, w, density, c):
+        return STATUS_NEUTRAL
+    if z == 0.0 and c.ingress_rate_m3ps * t_next >= c.ingress_limit_m3:
+        if _vehicle(t_next, x, y, 0.0, density, c)[2] < 0.0:
+            return STATUS_SURFACED
+    return STATUS_MOVING
+
+
+@_inline
 def _kick_and_float(state: tuple, key: np.uint64, step: int, dt: float, c: Constants) -> tuple:
     """``state`` after a free step with its white-noise kick, held up by the surface."""
     x, y, z, u, v, w = state
@@ -536,11 +562,8 @@ def _settle(
         z = depth
         w = 0.0
         on_bed = True
-    elif _at_neutral_buoyancy(t_next, x, y, z, w, density, c):
-        status = STATUS_NEUTRAL
-    elif z == 0.0 and c.ingress_rate_m3ps * t_next >= c.ingress_limit_m3:
-        if _vehicle(t_next, x, y, 0.0, density, c)[2] < 0.0:
-            status = STATUS_SURFACED
+    else:
+        status = _rest_status(t_next, x, y, z, w, density, c)
     if not inside:
         status = STATUS_LEFT_GRID
     return (x, y, z, u, v, w), status, on_bed, depth
@@ -611,7 +634,7 @@ def _load_lane(
     c: Constants, root: np.uint64, first_index: int, lane_state: np.ndarray,
     history: np.ndarray, lane_forcing: np.ndarray, t: np.ndarray, next_step_s: np.ndarray,
     step: np.ndarray, key: np.ndarray, particle: np.ndarray, on_bed: np.ndarray,
-    depth: np.ndarray,
+    depth: np.ndarray, known: np.ndarray,
 ) -> None:  # fmt: skip
     """Put particle n, at its release, into ``lane``."""
     for i in range(6):
@@ -620,6 +643,7 @@ def _load_lane(
     history[7, lane] = 0.0
     key[lane] = _splitmix64(root ^ np.uint64(first_index + n))
     depth[lane] = seabed(final[n, 0], final[n, 1], depth_m, c)[0]
+    known[lane] = True
     on_bed[lane] = final[n, 2] >= depth[lane]
     if on_bed[lane]:
         lane_state[2, lane] = depth[lane]
@@ -631,13 +655,24 @@ def _load_lane(
 
 @_inline
 def _look_up(
-    lane: int, lane_state: np.ndarray, depth: np.ndarray, start: np.ndarray, tables: np.ndarray,
-    density: np.ndarray, currents: np.ndarray, c: Constants,
+    lane: int, lane_state: np.ndarray, depth: np.ndarray, known: np.ndarray,
+    clearance: np.ndarray, start: np.ndarray, tables: np.ndarray, density: np.ndarray,
+    currents: np.ndarray, c: Constants,
 ) -> None:  # fmt: skip
-    """The lane's ``water`` tables and start (x0, y0, gap above the seabed) for a free step."""
+    """The lane's ``water`` tables and start (x0, y0, z0, z0 - seabed depth) for a free step.
+
+    Where the seabed was not looked up (``known`` false), its clearance bound puts the particle
+    above the log layer, so ``water`` needs no exact depth.
+    """
     x, y, z = lane_state[0, lane], lane_state[1, lane], lane_state[2, lane]
-    start[0, lane], start[1, lane], start[2, lane] = x, y, z - depth[lane]
-    w = water(x, y, z, depth[lane], density, currents, c)
+    start[0, lane], start[1, lane], start[2, lane] = x, y, z
+    seabed_m = depth[lane]
+    if known[lane]:
+        start[3, lane] = z - seabed_m
+        clearance[lane] = seabed_m - z
+    else:
+        seabed_m = z + clearance[lane]  # shallower than the seabed, still below the layer
+    w = water(x, y, z, seabed_m, density, currents, c)
     for i in range(5):
         tables[i, lane] = w[i]
 
@@ -649,7 +684,7 @@ def _recycle_lane(
     depth_m: np.ndarray, c: Constants, root: np.uint64, first_index: int,
     lane_state: np.ndarray, history: np.ndarray, lane_forcing: np.ndarray, t: np.ndarray,
     next_step_s: np.ndarray, step: np.ndarray, key: np.ndarray, particle: np.ndarray,
-    on_bed: np.ndarray, depth: np.ndarray,
+    on_bed: np.ndarray, depth: np.ndarray, known: np.ndarray,
 ) -> int:  # fmt: skip
     """Write the lane's particle out (at rest, or still moving at max_time_s) and load the
     next queued one, if any; returns the next queued particle."""
@@ -663,7 +698,7 @@ def _recycle_lane(
     if queued < hi:
         _load_lane(
             lane, queued, final, forcing, depth_m, c, root, first_index, lane_state, history,
-            lane_forcing, t, next_step_s, step, key, particle, on_bed, depth,
+            lane_forcing, t, next_step_s, step, key, particle, on_bed, depth, known,
         )  # fmt: skip
         queued += 1
     return queued
@@ -692,15 +727,18 @@ def _drift_block(
     passes over the lanes: a scalar one that steps the particles on the bed or without history
     with ``advance``, a branch-free one that the compiler vectorises (the free steps'
     arithmetic, as in ``_free_step``), and a scalar one that ``_settle``s those and looks up
-    their tables for the next step. Each particle's arithmetic depends on it alone, so the bits
-    do not depend on which lane or block it went through.
+    their tables for the next step. While a lower bound on a particle's clearance (the last
+    looked-up clearance less the step's descent and the seabed's steepest rise along it) keeps
+    it above the log layer, no touchdown is possible and the seabed lookup, a seventh of a
+    step's cost, is skipped. Each particle's arithmetic depends on it alone, so the bits do not
+    depend on which lane or block it went through.
     """
     n_traj, n_samples = trajectories.shape[0], trajectories.shape[1]
     lane_state = np.zeros((6, LANES))
     history = np.ones((8, LANES))  # ones: idle lanes compute finite garbage
     tables = np.ones((5, LANES))
     lane_forcing = np.zeros((6, LANES))
-    start = np.zeros((3, LANES))  # x0, y0 and the gap above the seabed at the step's start
+    start = np.zeros((4, LANES))  # x0, y0, z0 and z0 - seabed depth at the step's start
     t = np.zeros(LANES)
     dt = np.ones(LANES)
     next_step_s = np.zeros(LANES)
@@ -708,7 +746,9 @@ def _drift_block(
     key = np.zeros(LANES, dtype=np.uint64)
     particle = np.full(LANES, -1, dtype=np.int64)
     on_bed = np.zeros(LANES, dtype=np.bool_)
-    depth = np.zeros(LANES)
+    depth = np.zeros(LANES)  # the seabed's depth under the particle, where ``known``
+    known = np.zeros(LANES, dtype=np.bool_)
+    clearance = np.zeros(LANES)  # a lower bound on seabed depth - z
     free = np.zeros(LANES, dtype=np.bool_)
     looked_up = np.zeros(LANES, dtype=np.bool_)  # tables and start hold this step's
     s = np.empty(6)
@@ -716,7 +756,7 @@ def _drift_block(
     for lane in range(min(LANES, hi - lo)):
         _load_lane(
             lane, queued, final, forcing, depth_m, c, root, first_index, lane_state, history,
-            lane_forcing, t, next_step_s, step, key, particle, on_bed, depth,
+            lane_forcing, t, next_step_s, step, key, particle, on_bed, depth, known,
         )  # fmt: skip
         queued += 1
     retired = 0
@@ -744,11 +784,15 @@ def _drift_block(
                     lane_state[i, lane] = s[i]
                 for i in range(8):
                     history[i, lane] = hist[i]
+                known[lane] = True
                 looked_up[lane] = False
             else:
                 free[lane] = True
                 if not looked_up[lane]:  # its last step was not a free one
-                    _look_up(lane, lane_state, depth, start, tables, density, currents, c)
+                    _look_up(
+                        lane, lane_state, depth, known, clearance, start, tables, density,
+                        currents, c,
+                    )  # fmt: skip
                 continue
             t[lane] += dt[lane]
             step[lane] += 1
@@ -757,7 +801,7 @@ def _drift_block(
                 queued = _recycle_lane(
                     lane, state, reached, queued, hi, final, status, t_rest, steps, forcing,
                     depth_m, c, root, first_index, lane_state, history, lane_forcing, t,
-                    next_step_s, step, key, particle, on_bed, depth,
+                    next_step_s, step, key, particle, on_bed, depth, known,
                 )  # fmt: skip
         for lane in range(LANES):  # vectorised: no calls, no early exits
             w = (tables[0, lane], tables[1, lane], tables[2, lane], tables[3, lane],
@@ -778,23 +822,44 @@ def _drift_block(
             if not free[lane]:
                 continue
             t_next = t[lane] + dt[lane]
-            settled, state, on_bed[lane], depth[lane] = _settle(
-                t_next, _lane6(lane_state, lane), start[0, lane], start[1, lane], start[2, lane],
-                depth_m, density, c,
+            x, y, z = lane_state[0, lane], lane_state[1, lane], lane_state[2, lane]
+            x0, y0, z0 = start[0, lane], start[1, lane], start[2, lane]
+            # Along the step the seabed rose by at most its slope bounds times the step.
+            bound = (
+                clearance[lane] - (z - z0)
+                - c.seabed_slope_x * abs(x - x0) - c.seabed_slope_y * abs(y - y0)
             )  # fmt: skip
-            for i in range(6):
-                lane_state[i, lane] = settled[i]
+            far = bound > c.bottom_layer_m + CLEARANCE_MARGIN_M
+            if far and _grid_position(x, y, depth_m, c)[2]:
+                # Far above the seabed: no touchdown, and above the log layer. _settle's
+                # answer without its lookup, so the bits are the same.
+                state = _rest_status(t_next, x, y, z, lane_state[5, lane], density, c)
+                clearance[lane] = bound
+                known[lane] = False
+            else:
+                gap0 = start[3, lane]
+                if not known[lane]:  # the start's seabed was not looked up: now it is needed
+                    gap0 = z0 - seabed(x0, y0, depth_m, c)[0]
+                settled, state, on_bed[lane], depth[lane] = _settle(
+                    t_next, _lane6(lane_state, lane), x0, y0, gap0, depth_m, density, c
+                )
+                for i in range(6):
+                    lane_state[i, lane] = settled[i]
+                known[lane] = True
             t[lane] = t_next
             step[lane] += 1
             looked_up[lane] = state == STATUS_MOVING and not on_bed[lane]
             if looked_up[lane]:  # the next step's tables, while the particle is at hand
-                _look_up(lane, lane_state, depth, start, tables, density, currents, c)
+                _look_up(
+                    lane, lane_state, depth, known, clearance, start, tables, density, currents,
+                    c,
+                )  # fmt: skip
             if state != STATUS_MOVING or t_next >= c.max_time_s:
                 retired += 1
                 queued = _recycle_lane(
                     lane, state, t_next, queued, hi, final, status, t_rest, steps, forcing,
                     depth_m, c, root, first_index, lane_state, history, lane_forcing, t,
-                    next_step_s, step, key, particle, on_bed, depth,
+                    next_step_s, step, key, particle, on_bed, depth, known,
                 )  # fmt: skip
 
 

@@ -102,6 +102,8 @@ def drift_params(scenario: Scenario, ocean: Ocean | None = None) -> DriftParams:
         grid_dx_m=ocean.grid_dx_m,
         grid_y0_m=ocean.grid_y0_m,
         grid_dy_m=ocean.grid_dy_m,
+        seabed_slope_x=float(np.abs(np.diff(ocean.depth_m, axis=0)).max() / ocean.grid_dx_m),
+        seabed_slope_y=float(np.abs(np.diff(ocean.depth_m, axis=1)).max() / ocean.grid_dy_m),
         table_dz_m=float(ocean.table_depth_m[1] - ocean.table_depth_m[0]),
         density_x0_m=ocean.density_x0_m,
         density_dx_m=ocean.density_dx_m,

@@ -125,7 +125,7 @@ def step_batch(
     clock: np.ndarray,  # (E, 5) elapsed_s, pos, cost_usd, swept_m2, unbilled_s
     targets: np.ndarray,  # (E, K, 2) true resting positions
     found: np.ndarray,  # (E, K) bool
-    found_at_s: np.ndarray,  # (E, K) time of each find (unset until found)
+    found_at_s: np.ndarray,  # (E, K) mission clock of each find (inf until found)
     key: np.ndarray,  # (E,) uint64 per-episode key of the detection draws
     steps: np.ndarray,  # (E,) int64 decisions taken this episode
     done: np.ndarray,  # (E,) bool
@@ -140,7 +140,7 @@ def step_batch(
     block_y: np.ndarray,  # (C + 1,)
     agent: np.ndarray,  # (A, 10) per-device constants, AGENT_COLUMNS
     p: KernelParams,
-    obs: np.ndarray,  # (E, A, D) out
+    obs: np.ndarray,  # (E, A, D) float32 out
     reward: np.ndarray,  # (E,) out: the team's
     reward_parts: np.ndarray,  # (E, 3) out: time, cost, shaping
     terminated: np.ndarray,  # (E,) out: every target found
@@ -188,7 +188,14 @@ def step_batch(
                 sensor = SensorKernel(
                     int(agent[a, _MODEL]), reach, agent[a, _PD], agent[a, _HAZARD]
                 )
-                if p.particles:
+                # the cells within reach of the leg, unclipped
+                li0 = int(math.floor((min(x0, x1) - reach - p.grid_x0_m) / p.cell_m))
+                li1 = int(math.floor((max(x0, x1) + reach - p.grid_x0_m) / p.cell_m))
+                lj0 = int(math.floor((min(y0, y1) - reach - p.grid_y0_m) / p.cell_m))
+                lj1 = int(math.floor((max(y0, y1) + reach - p.grid_y0_m) / p.cell_m))
+                if li1 < 0 or li0 >= n_x or lj1 < 0 or lj0 >= n_y:
+                    looked[0] = 0.0  # off the grid (in transit): the belief has no mass there
+                elif p.particles:
                     _update_particles(
                         particle_weights[e : e + 1], mass[e : e + 1], points, index_start,
                         p.index_split, p.grid_x0_m, p.grid_y0_m, p.cell_m, n_y, seg_start,
@@ -217,10 +224,9 @@ def step_batch(
                     if _uniform(key[e], counter) < min(pod, _MAX_POD):
                         found[e, k] = True
                         found_at_s[e, k] = now + dt
-                i0 = min(i0, int(math.floor((min(x0, x1) - reach - p.grid_x0_m) / p.cell_m)))
-                i1 = max(i1, int(math.floor((max(x0, x1) + reach - p.grid_x0_m) / p.cell_m)))
-                j0 = min(j0, int(math.floor((min(y0, y1) - reach - p.grid_y0_m) / p.cell_m)))
-                j1 = max(j1, int(math.floor((max(y0, y1) + reach - p.grid_y0_m) / p.cell_m)))
+                if looked[0] > 0.0:  # the cells whose raster and coarse blocks changed
+                    i0, i1 = min(i0, li0), max(i1, li1)
+                    j0, j1 = min(j0, lj0), max(j1, lj1)
             clock[e, _ELAPSED] = now + dt
             all_found = True
             for k in range(targets.shape[1]):

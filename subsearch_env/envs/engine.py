@@ -196,7 +196,7 @@ class SearchEngine:
             self.single_action_space: spaces.Space = spaces.Discrete(9)
         else:
             self.single_action_space = spaces.Box(-1.0, 1.0, (2,), dtype=np.float32)
-        self._obs = np.zeros((e, self.n_agents, n_obs))
+        self._obs = np.zeros((e, self.n_agents, n_obs), dtype=np.float32)  # the kernel's out
         self._reward = np.zeros(e)
         self.reward_parts = np.zeros((e, 3))
         self._terminated = np.zeros(e, dtype=np.bool_)
@@ -263,7 +263,7 @@ class SearchEngine:
         s.clock[rows, 0] = self.start_s
         s.clock[rows, 4] = self.start_s  # billed with the first step
         s.found[rows] = False
-        s.found_at_s[rows] = np.nan
+        s.found_at_s[rows] = np.inf
         s.steps[rows] = 0
         s.done[rows] = False
         if self.particles:
@@ -274,7 +274,7 @@ class SearchEngine:
         self.belief.mass[rows] = 1.0
         self.coarse[rows] = self.prior_coarse[self.variant[rows]]
         observe(s.device, s.clock, self.raster, self.coarse, self.agent, self.params, self._obs)
-        return self._obs.astype(np.float32)
+        return self._obs.copy()
 
     def commands(self, actions: np.ndarray) -> np.ndarray:
         """Actions, (E, A, 2) or (E, A) discrete, as velocity commands (E, A, 2) of float64.
@@ -301,15 +301,19 @@ class SearchEngine:
 
     def advance(self, actions: np.ndarray) -> None:
         """Step every episode in place; results stay in the engine's buffers."""
-        if not self._step(self.commands(actions), *self._kernel_args):
-            raise ValueError(f"action: must be finite, got {np.asarray(actions).tolist()}")
+        self.run(self.commands(actions))
+
+    def run(self, commands: np.ndarray) -> None:
+        """Step every episode on velocity commands (E, A, 2), C-contiguous float64 as
+        :meth:`commands` gives them (their shape is not checked again)."""
+        if not self._step(commands, *self._kernel_args):
+            raise ValueError(f"action: must be finite, got {commands.tolist()}")
 
     def step(self, actions: np.ndarray) -> StepResult:
         self.advance(actions)
         return StepResult(
-            self._obs.astype(np.float32), self._reward.copy(), self._terminated.copy(),
-            self._truncated.copy(),
-        )  # fmt: skip
+            self._obs.copy(), self._reward.copy(), self._terminated.copy(), self._truncated.copy()
+        )
 
     def info(self, rows: np.ndarray | slice = slice(None)) -> dict[str, np.ndarray]:
         """Per-episode figures, arrays over ``rows``."""

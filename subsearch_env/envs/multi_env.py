@@ -10,7 +10,6 @@ Stable-Baselines3 VecEnv, for a policy shared by every device.
 from __future__ import annotations
 
 import copy
-import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -31,7 +30,6 @@ from .types import EnvConfig
 __all__ = ["DEFAULT_FLEET", "MultiSearchEnv", "env_config", "make_engine"]
 
 DEFAULT_FLEET = ("rov", "auv", "sonar")  # the paper's three selected devices (§7.3, Table 2)
-_HOLD = 8  # the discrete action that holds position: what a spent device is given
 _LEAVES_AT = 5  # AGENT_COLUMNS index of leaves_at_s
 
 
@@ -176,10 +174,10 @@ class MultiSearchEnv(Rendered, ParallelEnv):
             a: copy.deepcopy(engine.single_action_space) for a in self.possible_agents
         }
         self._discrete = self.config.action_type == "discrete"
-        n = engine.n_agents
-        self._actions = np.full((1, n), _HOLD) if self._discrete else np.zeros((1, n, 2))
+        self._commands = np.zeros((1, engine.n_agents, 2))  # spent devices keep (0, 0): hold
         self._all = np.ones(1, dtype=bool)
         self._np_random: np.random.Generator | None = None
+        self._next_leave_s = 0.0
         self._tracks: list[np.ndarray] = []
 
     def observation_space(self, agent: str) -> gym.spaces.Box:
@@ -202,7 +200,8 @@ class MultiSearchEnv(Rendered, ParallelEnv):
             self._np_random, _ = seeding.np_random(seed)
         obs = self.engine.reset(self._all, self.np_random)[0]
         self.agents = self.possible_agents.copy()
-        self._actions[:] = _HOLD if self._discrete else 0.0
+        self._next_leave_s = min(self._leaves_at_s)  # the first device to be spent leaves then
+        self._commands[:] = 0.0
         self._tracks = [self.engine.state.device[0, :, :2].copy()]
         return {a: obs[i] for i, a in enumerate(self.agents)}, self._infos(self.agents)
 
@@ -220,12 +219,11 @@ class MultiSearchEnv(Rendered, ParallelEnv):
                 "step() called before reset() or after the episode ended: call reset() first"
             )
         acting = self.agents
-        self._set_actions(actions, acting)
         engine = self.engine
-        engine.advance(self._actions)
+        engine.run(self._commands_of(actions, acting))
         if self.render_mode is not None:
             self._tracks.append(engine.state.device[0, :, :2].copy())
-        rows = list(engine._obs[0].astype(np.float32))
+        rows = engine._obs[0].copy()
         reward = engine._reward.item(0)
         terminated = engine._terminated.item(0)
         truncated = engine._truncated.item(0)
@@ -240,41 +238,93 @@ class MultiSearchEnv(Rendered, ParallelEnv):
         elif truncated:
             truncations = dict.fromkeys(acting, True)
             self.agents = []
+        elif elapsed_s < self._next_leave_s:
+            truncations = dict.fromkeys(acting, False)
         else:
             truncations = {a: elapsed_s >= leaves_at_s[index[a]] for a in acting}
             self.agents = [a for a in acting if not truncations[a]]
+            self._next_leave_s = min((leaves_at_s[index[a]] for a in self.agents), default=0.0)
         return observations, rewards, terminations, truncations, self._infos(acting)
 
-    def _set_actions(self, actions: Mapping[str, Any], acting: list[str]) -> None:
-        """Check ``actions`` (one per live agent, nothing else) and write them into the engine's
-        (1, A[, 2]) layout; spent devices keep the hold command (the kernel skips them)."""
-        if len(actions) != len(acting) or not all(a in actions for a in acting):
-            extra = sorted(set(actions) - set(acting))
-            not_alive = [a for a in extra if a in self._index]
-            if not_alive:
+    def _commands_of(self, actions: Mapping[str, Any], acting: list[str]) -> np.ndarray:
+        """The engine's velocity commands (1, A, 2) for ``actions``: one per live agent, nothing
+        else. Spent devices keep (0, 0), which the kernel skips."""
+        try:
+            values = [actions[a] for a in acting]
+        except (KeyError, TypeError):
+            values = None
+        if values is None or len(actions) != len(acting):
+            self._refuse_agents(actions, acting)
+        # One array conversion for the whole team, checked as a whole; the per-agent checks
+        # below run only to name the agent whose action is wrong.
+        try:
+            stacked = np.asarray(values)
+        except ValueError:  # ragged: some action has the wrong shape
+            stacked = None
+        n = len(acting)
+        if self._discrete:
+            ok = stacked is not None and stacked.shape == (n,) and stacked.dtype.kind in "iu"
+            if ok and (stacked.min() < 0 or stacked.max() > 8):
                 raise ValueError(
-                    f"actions for agents that are not alive: {not_alive} (their devices are "
-                    f"spent or the episode ended); alive: {acting}"
+                    f"action: must be in [0, 8] (8 headings, then hold), got {values}"
                 )
-            if extra:
-                raise ValueError(f"actions for unknown agents: {extra} (agents: {acting})")
+            if ok:
+                stacked = self.engine.discrete_table[stacked]
+        else:
+            ok = stacked is not None and stacked.shape == (n, 2) and stacked.dtype.kind in "fiu"
+        if not ok:
+            stacked = self._each_checked(values, acting)
+        if n == self.engine.n_agents:  # ``agents`` keeps the fleet's order
+            self._commands[0] = stacked
+        else:
+            self._commands[0, [self._index[a] for a in acting]] = stacked
+        return self._commands
+
+    def _refuse_agents(self, actions: Mapping[str, Any], acting: list[str]) -> None:
+        """Raise the error that names what is wrong with the keys of ``actions``."""
+        if not isinstance(actions, Mapping):
             raise ValueError(
-                f"no action for {sorted(set(acting) - set(actions))}: every live agent acts "
-                "each step"
+                f"actions: must be a dict of agent name to action, got {type(actions).__name__}"
             )
-        for agent, action in actions.items():
+        extra = sorted(set(actions) - set(acting))
+        not_alive = [a for a in extra if a in self._index]
+        if not_alive:
+            raise ValueError(
+                f"actions for agents that are not alive: {not_alive} (their devices are "
+                f"spent or the episode ended); alive: {acting}"
+            )
+        if extra:
+            raise ValueError(f"actions for unknown agents: {extra} (agents: {acting})")
+        raise ValueError(
+            f"no action for {sorted(set(acting) - set(actions))}: every live agent acts each step"
+        )
+
+    def _each_checked(self, values: list[Any], acting: list[str]) -> np.ndarray:
+        """The commands (n, 2) of ``values`` taken one by one; raises naming the first agent
+        whose action is malformed."""
+        commands = np.zeros((len(values), 2))
+        for row, (agent, action) in enumerate(zip(acting, values)):
             a = np.asarray(action)
-            i = self._index[agent]
             if self._discrete:
                 if a.shape != () or a.dtype.kind not in "iu":
                     raise ValueError(
                         f"action of {agent}: must be an integer in [0, 8], got {action!r}"
                     )
-                self._actions[0, i] = a
+                if not 0 <= a <= 8:
+                    raise ValueError(
+                        f"action of {agent}: must be in [0, 8] (8 headings, then hold), got {a}"
+                    )
+                commands[row] = self.engine.discrete_table[a]
             elif a.shape != (2,):
                 raise ValueError(f"action of {agent}: must have shape (2,), got {a.shape}")
+            elif a.dtype.kind not in "fiu":
+                raise ValueError(
+                    f"action of {agent}: must be two numbers (north, east velocity in cruise "
+                    f"speeds), got {action!r}"
+                )
             else:
-                self._actions[0, i] = a
+                commands[row] = a
+        return commands
 
     def _infos(self, agents: list[str]) -> dict[str, dict[str, Any]]:
         engine = self.engine
@@ -283,7 +333,6 @@ class MultiSearchEnv(Rendered, ParallelEnv):
         time_h, cost, shaping = engine.reward_parts[0].tolist()
         # Python lists: K is small, and numpy's reductions cost more than they save here.
         found = s.found[0].tolist()
-        found_at_s = s.found_at_s[0].tolist()
         team = {
             "elapsed_s": elapsed_s,
             "found": all(found),
@@ -294,7 +343,7 @@ class MultiSearchEnv(Rendered, ParallelEnv):
             "reward_time": time_h,
             "reward_cost": cost,
             "reward_shaping": shaping,
-            "found_at_s": tuple([t if f else math.inf for f, t in zip(found, found_at_s)]),
+            "found_at_s": tuple(s.found_at_s[0].tolist()),  # inf until found
         }
         infos = {}
         for agent in agents:

@@ -113,10 +113,10 @@ class SubSearchEnv(Rendered, gym.Env):
         if self.render_mode is not None:
             self._track.append(tuple(engine.state.device[0, 0, :2]))
         return (
-            engine._obs[0, 0].astype(np.float32),
-            float(engine._reward[0]),
-            bool(engine._terminated[0]),
-            bool(engine._truncated[0]),
+            engine._obs[0, 0].copy(),
+            engine._reward.item(0),
+            engine._terminated.item(0),
+            engine._truncated.item(0),
             self._info(),
         )
 
@@ -126,8 +126,8 @@ class SubSearchEnv(Rendered, gym.Env):
         time_h, cost, shaping = self.engine.reward_parts[0].tolist()
         return {
             "elapsed_s": elapsed_s,
-            "found": bool(s.found[0, 0]),
-            "targets_found": int(s.found[0, 0]),
+            "found": s.found.item(0),
+            "targets_found": int(s.found.item(0)),
             "probability_of_success": pos,
             "cost_usd": cost_usd,
             "area_swept_m2": swept_m2,

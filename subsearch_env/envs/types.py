@@ -88,7 +88,7 @@ class EnvState:
     clock: np.ndarray  # (E, 5) elapsed_s, pos, cost_usd, swept_m2, unbilled_s
     targets: np.ndarray  # (E, K, 2) the true resting positions (never observed)
     found: np.ndarray  # (E, K) bool
-    found_at_s: np.ndarray  # (E, K)
+    found_at_s: np.ndarray  # (E, K) mission clock of each find, inf until then
     key: np.ndarray  # (E,) uint64 per-episode key of the detection draws
     steps: np.ndarray  # (E,) int64 decisions taken this episode
     done: np.ndarray  # (E,) bool
@@ -101,7 +101,7 @@ class EnvState:
             clock=np.zeros((n_episodes, 5)),
             targets=np.zeros((n_episodes, n_targets, 2)),
             found=np.zeros((n_episodes, n_targets), dtype=np.bool_),
-            found_at_s=np.full((n_episodes, n_targets), np.nan),
+            found_at_s=np.full((n_episodes, n_targets), np.inf),
             key=np.zeros(n_episodes, dtype=np.uint64),
             steps=np.zeros(n_episodes, dtype=np.int64),
             done=np.ones(n_episodes, dtype=np.bool_),  # nothing to step before a reset
