@@ -244,11 +244,16 @@ def environment_from(
     wind_shape = max(0.0, 1.0 - z * (1.0 / c.wind_reference_depth_m))
     north = wind_shape * fp[0] + fp[2] * sn - fp[3] * se + fp[4] * on - fp[5] * oe
     east = wind_shape * fp[1] + fp[3] * sn + fp[2] * se + fp[5] * on + fp[4] * oe
-    inv_mz = 1.0 / (wet_mass_kg + rho * c.added_mass_z_m3)
+    # three inverse masses from one division: divisions dominate the vectorised lane pass
+    m_x = wet_mass_kg + rho * c.added_mass_x_m3
+    m_y = wet_mass_kg + rho * c.added_mass_y_m3
+    m_z = wet_mass_kg + rho * c.added_mass_z_m3
+    inv_product = 1.0 / (m_x * m_y * m_z)
+    inv_mz = m_x * m_y * inv_product
     return (
         rho,
-        1.0 / (wet_mass_kg + rho * c.added_mass_x_m3),
-        1.0 / (wet_mass_kg + rho * c.added_mass_y_m3),
+        m_y * m_z * inv_product,
+        m_x * m_z * inv_product,
         inv_mz,
         net_weight_n * inv_mz,
         c.current_beta_over_alpha * north,
@@ -313,21 +318,23 @@ def coefficients(
 
 
 @_inline
-def _trapezoid_step(x: float, v: float, accel: float, c: float, dt: float) -> tuple[float, float]:
-    """Trapezoidal step of dx/dt = v, dv/dt = accel - c (v - v0)."""
-    dv = dt * accel / (1.0 + 0.5 * c * dt)
-    return x + dt * (v + 0.5 * dv), v + dv
-
-
-@_inline
 def _trapezoid(state: tuple, env: tuple, rates: tuple, dt: float) -> tuple:
-    """``state`` (x, y, z, u, v, w) a step dt on, under ``env`` and drag ``rates``."""
+    """``state`` (x, y, z, u, v, w) a step dt on, under ``env`` and drag ``rates``: per axis
+    the trapezoidal step of dx/dt = v, dv/dt = accel - c (v - v0), dv = dt accel / (1 + c dt/2),
+    the three denominators inverted with one division."""
     x, y, z, u, v, w = state
     cx, cy, cz = rates
-    x, u = _trapezoid_step(x, u, -cx * (u - env[5]), cx, dt)
-    y, v = _trapezoid_step(y, v, -cy * (v - env[6]), cy, dt)
-    z, w = _trapezoid_step(z, w, env[4] - cz * w, cz, dt)
-    return x, y, z, u, v, w
+    d_x = 1.0 + 0.5 * cx * dt
+    d_y = 1.0 + 0.5 * cy * dt
+    d_z = 1.0 + 0.5 * cz * dt
+    inv_product = 1.0 / (d_x * d_y * d_z)
+    du = dt * (-cx * (u - env[5])) * (d_y * d_z * inv_product)
+    dv = dt * (-cy * (v - env[6])) * (d_x * d_z * inv_product)
+    dw = dt * (env[4] - cz * w) * (d_x * d_y * inv_product)
+    return (
+        x + dt * (u + 0.5 * du), y + dt * (v + 0.5 * dv), z + dt * (w + 0.5 * dw),
+        u + du, v + dv, w + dw,
+    )  # fmt: skip
 
 
 @_inline
