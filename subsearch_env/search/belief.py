@@ -83,6 +83,9 @@ _HALF_DIAGONAL = 0.5 * math.sqrt(2.0)  # of a square cell, in cell sides
 _RENORMALISE_BELOW = 1e-3
 # every division in the kernels is guarded, so numpy's error model spares the checks
 _jit = numba.njit(cache=True, error_model="numpy")
+# per particle or cell: inlined into the loops that call them, where a call costs as much as
+# the arithmetic
+_inline = numba.njit(cache=True, error_model="numpy", inline="always")
 
 
 @dataclass(frozen=True)
@@ -334,7 +337,7 @@ def update_belief(
     return found
 
 
-@_jit
+@_inline
 def _segment_distance_sq(rx: float, ry: float, dx: float, dy: float, length_sq: float) -> float:
     """Squared distance of offset (rx, ry) from the segment 0 -> (dx, dy)."""
     t = 0.0
@@ -343,7 +346,7 @@ def _segment_distance_sq(rx: float, ry: float, dx: float, dy: float, length_sq: 
     return (rx - t * dx) ** 2 + (ry - t * dy) ** 2
 
 
-@_jit
+@_inline
 def _line_distance_sq(rx: float, ry: float, dx: float, dy: float, length_sq: float) -> float:
     """Squared distance of offset (rx, ry) from the line along (dx, dy) (from 0 if no line)."""
     if length_sq == 0.0:
@@ -351,7 +354,7 @@ def _line_distance_sq(rx: float, ry: float, dx: float, dy: float, length_sq: flo
     return (rx * dy - ry * dx) ** 2 / length_sq
 
 
-@_jit
+@_inline
 def _cell_pod(
     cx: float,
     cy: float,
@@ -384,7 +387,7 @@ def _cell_pod(
     return total / (sub * sub)
 
 
-@_jit
+@_inline
 def _cell_pass_pod(
     rx: float,
     ry: float,
@@ -443,7 +446,7 @@ def _cell_pass_pod(
     return sensor.detection_probability * covered / (sub * sub) if touched else 0.0
 
 
-@_jit
+@_inline
 def _cell_range(lo: float, hi: float, origin: float, cell_m: float, n: int) -> tuple[int, int]:
     """First and last cell index along one axis overlapping [lo, hi], clipped to the grid."""
     first = max(int(math.floor((lo - origin) / cell_m)), 0)
@@ -575,7 +578,7 @@ def _update_particles(
         found[k] = _settle_mass(weights[k], mass, k, found_weight)
 
 
-@_jit
+@_inline
 def cell_mass(weights: np.ndarray, e: int, index_start: np.ndarray, split: int, c: int) -> float:
     """The total weight of env e's particles in cell c of the belief's grid."""
     total = 0.0

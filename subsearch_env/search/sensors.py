@@ -59,6 +59,9 @@ INVERSE_CUBE = 1
 _MODEL_CODES = {"definite_range": DEFINITE_RANGE, "inverse_cube": INVERSE_CUBE}
 # every division in the kernels is guarded, so numpy's error model spares the checks
 _jit = numba.njit(cache=True, error_model="numpy")
+# per particle or cell: inlined into the loops that call them, where a call costs as much as
+# the arithmetic
+_inline = numba.njit(cache=True, error_model="numpy", inline="always")
 
 
 class SensorKernel(NamedTuple):
@@ -173,7 +176,7 @@ def numeric_sweep_width_m(sensor: Sensor) -> float:
     return 2.0 * half
 
 
-@_jit
+@_inline
 def _track_integral(x2: float, s0: float, s1: float) -> float:
     """integral_{s0}^{s1} ds / (x^2 + s^2)^(3/2) for s0 < s1, without cancellation."""
     a = math.sqrt(x2 + s0 * s0)
@@ -186,7 +189,7 @@ def _track_integral(x2: float, s0: float, s1: float) -> float:
     return (s1 * s1 - s0 * s0) / (a * b * (s1 * a + s0 * b))
 
 
-@_jit
+@_inline
 def point_pod(
     px: float,
     py: float,
