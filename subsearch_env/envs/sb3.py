@@ -67,11 +67,12 @@ class EngineVecEnv(VecEnv):
             actions.reshape((self.n_episodes, self.n_agents) + actions.shape[1:])
         )
         ended = result.terminated | result.truncated
-        # One dict per episode from whole columns, then a copy per slot: E A dicts of numpy
-        # scalars would cost more than the step itself.
+        # One dict per episode from whole columns, then a copy per slot (a slot's dict is its
+        # own: wrappers add keys): E A dicts of numpy scalars would cost more than the step.
         columns = {k: v.tolist() for k, v in self.engine.info().items()}
-        episodes = [dict(zip(columns, row)) for row in zip(*columns.values())]
-        infos = [dict(row) for row in episodes for _ in range(self.n_agents)]
+        infos = [dict(zip(columns, row)) for row in zip(*columns.values())]
+        if self.n_agents > 1:
+            infos = [dict(row) for row in infos for _ in range(self.n_agents)]
         obs = result.obs.reshape(self.num_envs, -1)
         done = np.repeat(ended, self.n_agents)
         if ended.any():
