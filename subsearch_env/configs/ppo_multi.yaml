@@ -52,4 +52,5 @@ train:
   eval_every_steps: 500000
   eval_episodes: 128
   eval_seed: 500000           # held out: neither training's nor `subsearch evaluate`'s seeds
-  torch_threads: 2
+  torch_threads: 1            # one each: robust on a shared 2-core machine
+  env_threads: 1
