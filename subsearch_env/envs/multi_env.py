@@ -174,7 +174,7 @@ class MultiSearchEnv(Rendered, ParallelEnv):
             a: copy.deepcopy(engine.single_action_space) for a in self.possible_agents
         }
         self._discrete = self.config.action_type == "discrete"
-        self._commands = np.zeros((1, engine.n_agents, 2))  # spent devices keep (0, 0): hold
+        self._commands = np.zeros((1, engine.n_agents, 2))  # a spent device's row is ignored
         self._all = np.ones(1, dtype=bool)
         self._np_random: np.random.Generator | None = None
         self._next_leave_s = 0.0
@@ -248,7 +248,7 @@ class MultiSearchEnv(Rendered, ParallelEnv):
 
     def _commands_of(self, actions: Mapping[str, Any], acting: list[str]) -> np.ndarray:
         """The engine's velocity commands (1, A, 2) for ``actions``: one per live agent, nothing
-        else. Spent devices keep (0, 0), which the kernel skips."""
+        else. The rows of spent devices keep their last command; the kernel skips them."""
         try:
             values = [actions[a] for a in acting]
         except (KeyError, TypeError):
