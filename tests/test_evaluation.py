@@ -240,6 +240,14 @@ def test_fleet_shared_ppo_model_runs_and_bad_models_are_refused(tmp_path: Path) 
         evaluate_fleet(f"ppo:{tmp_path / 'none.zip'}", devices=FLEET, episodes=1, **FAST)
 
 
+def test_shipped_fleet_model_drives_its_fleet() -> None:
+    """agents/models/ppo_multi_fleet.zip: configs/ppo_multi.yaml's fleet and two targets."""
+    model = Path(__file__).resolve().parents[1] / "agents" / "models" / "ppo_multi_fleet.zip"
+    name = f"ppo:{model}"
+    result = evaluate_fleet(name, devices="rov,auv,sonar", n_targets=2, episodes=2, **FAST)
+    assert result.report["policies"][name]["episodes"] == 2
+
+
 @pytest.mark.parametrize(
     ("kwargs", "message"),
     [
