@@ -666,7 +666,7 @@ def _look_up(
     clearance: np.ndarray, start: np.ndarray, tables: np.ndarray, density: np.ndarray,
     currents: np.ndarray, c: Constants,
 ) -> None:  # fmt: skip
-    """The lane's ``water`` tables and start (x0, y0, z0, z0 - seabed depth) for a free step.
+    """The lane's ``water`` tables and start (x0, y0, z0) for a free step.
 
     Where the seabed was not looked up (``known`` false), its clearance bound puts the particle
     above the log layer, so ``water`` needs no exact depth.
@@ -675,7 +675,6 @@ def _look_up(
     start[0, lane], start[1, lane], start[2, lane] = x, y, z
     seabed_m = depth[lane]
     if known[lane]:
-        start[3, lane] = z - seabed_m
         clearance[lane] = seabed_m - z
     else:
         seabed_m = z + clearance[lane]  # shallower than the seabed, still below the layer
@@ -745,7 +744,7 @@ def _drift_block(
     history = np.ones((8, LANES))  # ones: idle lanes compute finite garbage
     tables = np.ones((5, LANES))
     lane_forcing = np.zeros((6, LANES))
-    start = np.zeros((4, LANES))  # x0, y0, z0 and z0 - seabed depth at the step's start
+    start = np.zeros((3, LANES))  # x0, y0, z0 at the step's start
     t = np.zeros(LANES)
     dt = np.ones(LANES)
     next_step_s = np.zeros(LANES)
@@ -844,8 +843,9 @@ def _drift_block(
                 clearance[lane] = bound
                 known[lane] = False
             else:
-                gap0 = start[3, lane]
-                if not known[lane]:  # the start's seabed was not looked up: now it is needed
+                if known[lane]:  # the clearance at the start is exact: z0 - seabed, negated
+                    gap0 = -clearance[lane]
+                else:  # the start's seabed was not looked up: now it is needed
                     gap0 = z0 - seabed(x0, y0, depth_m, c)[0]
                 settled, state, on_bed[lane], depth[lane] = _settle(
                     t_next, _lane6(lane_state, lane), x0, y0, gap0, depth_m, density, c
