@@ -30,6 +30,7 @@ from .types import EnvConfig
 __all__ = ["DEFAULT_FLEET", "MultiSearchEnv", "env_config", "make_engine"]
 
 DEFAULT_FLEET = ("rov", "auv", "sonar")  # the paper's three selected devices (§7.3, Table 2)
+_HOLD = 8  # the discrete action that holds position: what a spent device is given
 _LEAVES_AT = 5  # AGENT_COLUMNS index of leaves_at_s
 
 
@@ -174,7 +175,9 @@ class MultiSearchEnv(Rendered, ParallelEnv):
             a: copy.deepcopy(engine.single_action_space) for a in self.possible_agents
         }
         self._discrete = self.config.action_type == "discrete"
-        self._commands = np.zeros((1, engine.n_agents, 2))  # a spent device's row is ignored
+        # the engine's action layout, (1, A) or (1, A, 2); a spent device's entry is ignored
+        n = engine.n_agents
+        self._actions = np.full((1, n), _HOLD) if self._discrete else np.zeros((1, n, 2))
         self._all = np.ones(1, dtype=bool)
         self._np_random: np.random.Generator | None = None
         self._next_leave_s = 0.0
@@ -201,7 +204,7 @@ class MultiSearchEnv(Rendered, ParallelEnv):
         obs = self.engine.reset(self._all, self.np_random)[0]
         self.agents = self.possible_agents.copy()
         self._next_leave_s = min(self._leaves_at_s)  # the first device to be spent leaves then
-        self._commands[:] = 0.0
+        self._actions[:] = _HOLD if self._discrete else 0.0
         self._tracks = [self.engine.state.device[0, :, :2].copy()]
         return {a: obs[i] for i, a in enumerate(self.agents)}, self._infos(self.agents)
 
@@ -248,7 +251,7 @@ class MultiSearchEnv(Rendered, ParallelEnv):
 
     def _commands_of(self, actions: Mapping[str, Any], acting: list[str]) -> np.ndarray:
         """The engine's velocity commands (1, A, 2) for ``actions``: one per live agent, nothing
-        else. The rows of spent devices keep their last command; the kernel skips them."""
+        else. The entries of spent devices keep their last action; the kernel skips them."""
         try:
             values = [actions[a] for a in acting]
         except (KeyError, TypeError):
@@ -256,29 +259,20 @@ class MultiSearchEnv(Rendered, ParallelEnv):
         if values is None or len(actions) != len(acting):
             self._refuse_agents(actions, acting)
         # One array conversion for the whole team, checked as a whole; the per-agent checks
-        # below run only to name the agent whose action is wrong.
+        # run only to name the agent whose action is wrong.
         try:
             stacked = np.asarray(values)
         except ValueError:  # ragged: some action has the wrong shape
             stacked = None
-        n = len(acting)
-        if self._discrete:
-            ok = stacked is not None and stacked.shape == (n,) and stacked.dtype.kind in "iu"
-            if ok and (stacked.min() < 0 or stacked.max() > 8):
-                raise ValueError(
-                    f"action: must be in [0, 8] (8 headings, then hold), got {values}"
-                )
-            if ok:
-                stacked = self.engine.discrete_table[stacked]
-        else:
-            ok = stacked is not None and stacked.shape == (n, 2) and stacked.dtype.kind in "fiu"
-        if not ok:
+        shape, kinds = ((len(acting),), "iu") if self._discrete else ((len(acting), 2), "fiu")
+        if stacked is None or stacked.shape != shape or stacked.dtype.kind not in kinds:
             stacked = self._each_checked(values, acting)
-        if n == self.engine.n_agents:  # ``agents`` keeps the fleet's order
-            self._commands[0] = stacked
+        if len(acting) == self.engine.n_agents:  # ``agents`` keeps the fleet's order
+            self._actions[0] = stacked
         else:
-            self._commands[0, [self._index[a] for a in acting]] = stacked
-        return self._commands
+            self._actions[0, [self._index[a] for a in acting]] = stacked
+        # discrete: the engine checks the range and looks the headings up
+        return self.engine.commands(self._actions) if self._discrete else self._actions
 
     def _refuse_agents(self, actions: Mapping[str, Any], acting: list[str]) -> None:
         """Raise the error that names what is wrong with the keys of ``actions``."""
@@ -300,21 +294,15 @@ class MultiSearchEnv(Rendered, ParallelEnv):
         )
 
     def _each_checked(self, values: list[Any], acting: list[str]) -> np.ndarray:
-        """The commands (n, 2) of ``values`` taken one by one; raises naming the first agent
-        whose action is malformed."""
-        commands = np.zeros((len(values), 2))
-        for row, (agent, action) in enumerate(zip(acting, values)):
+        """``values`` as one array, (n,) or (n, 2), taken one by one; raises naming the first
+        agent whose action is malformed."""
+        for agent, action in zip(acting, values):
             a = np.asarray(action)
             if self._discrete:
                 if a.shape != () or a.dtype.kind not in "iu":
                     raise ValueError(
                         f"action of {agent}: must be an integer in [0, 8], got {action!r}"
                     )
-                if not 0 <= a <= 8:
-                    raise ValueError(
-                        f"action of {agent}: must be in [0, 8] (8 headings, then hold), got {a}"
-                    )
-                commands[row] = self.engine.discrete_table[a]
             elif a.shape != (2,):
                 raise ValueError(f"action of {agent}: must have shape (2,), got {a.shape}")
             elif a.dtype.kind not in "fiu":
@@ -322,9 +310,7 @@ class MultiSearchEnv(Rendered, ParallelEnv):
                     f"action of {agent}: must be two numbers (north, east velocity in cruise "
                     f"speeds), got {action!r}"
                 )
-            else:
-                commands[row] = a
-        return commands
+        return np.array([np.asarray(action) for action in values])
 
     def _infos(self, agents: list[str]) -> dict[str, dict[str, Any]]:
         engine = self.engine
