@@ -299,6 +299,8 @@ def _observe_episode(
             top = max(top, coarse[e, bx, by])
     scale = 1.0 / top if top > 0.0 else 0.0
     cell_scale = n_x * n_y / (n_c * n_c) * scale
+    map_start = N_FEATURES
+    window_start = map_start + n_c * n_c
     for a in range(n_agents):
         x, y = device[e, a, 0], device[e, a, 1]
         obs[e, a, 0] = min(max((x - centre_x) / p.half_extent_m, -POSITION_CLIP), POSITION_CLIP)
@@ -308,22 +310,26 @@ def _observe_episode(
         obs[e, a, 4] = device[e, a, 3] / agent[a, _SPEED]
         obs[e, a, 5] = max(0.0, 1.0 - clock[e, _ELAPSED] / min(p.horizon_s, agent[a, _LEAVES]))
         obs[e, a, 6] = clock[e, _POS]
-        k = N_FEATURES
-        for bx in range(n_c):
-            for by in range(n_c):
-                obs[e, a, k] = coarse[e, bx, by] * scale
-                k += 1
+        if a == 0:  # the coarse map is the team's: computed once, copied to the others
+            k = map_start
+            for bx in range(n_c):
+                for by in range(n_c):
+                    obs[e, 0, k] = coarse[e, bx, by] * scale
+                    k += 1
+        else:
+            obs[e, a, map_start:window_start] = obs[e, 0, map_start:window_start]
+        # the window's cells on the grid, rows [r0, r1) and columns [c0, c1); zeros off it
         ci = int(math.floor((x - p.grid_x0_m) / p.cell_m)) - w // 2
         cj = int(math.floor((y - p.grid_y0_m) / p.cell_m)) - w // 2
-        for di in range(w):
-            i = ci + di
-            for dj in range(w):
-                j = cj + dj
-                value = 0.0
-                if 0 <= i < n_x and 0 <= j < n_y:
-                    value = min(raster[e, i, j] * cell_scale, 1.0)
-                obs[e, a, k] = value
-                k += 1
+        r0, r1 = min(max(-ci, 0), w), min(max(n_x - ci, 0), w)
+        c0, c1 = min(max(-cj, 0), w), min(max(n_y - cj, 0), w)
+        if r0 > 0 or r1 < w or c0 > 0 or c1 < w:
+            obs[e, a, window_start : window_start + w * w] = 0.0
+        for di in range(r0, r1):
+            k = window_start + di * w
+            for dj in range(c0, c1):
+                obs[e, a, k + dj] = min(raster[e, ci + di, cj + dj] * cell_scale, 1.0)
+        k = window_start + w * w
         for m in range(n_agents):  # teammates, in agent order, skipping itself
             if m == a:
                 continue
