@@ -11,6 +11,7 @@ better):
 - ``drift``: M particle-steps/s, 100,000 particles of the default scenario to rest;
 - ``single``: k steps/s of one ``SubSearchEnv``, random actions, resets included;
 - ``search``: M device-steps/s of a 1,024-env vector env, every device over the cloud;
+- ``ship``: the same from the host ship, as ``bench_env.py``'s random-action figure;
 - ``multi``: k steps/s of ``multi_search_v0.parallel_env`` as ``bench_multi.py`` runs it.
 """
 
@@ -65,7 +66,7 @@ def _single() -> Callable[[], float]:
     return rate
 
 
-def _search() -> Callable[[], float]:
+def _vector(searching: bool) -> Callable[[], float]:
     from subsearch_env.envs import SubSearchVectorEnv
 
     n = 1024
@@ -75,9 +76,11 @@ def _search() -> Callable[[], float]:
 
     def rate() -> float:
         venv.reset(seed=0)
-        engine = venv.engine  # as bench_env.py: every device over the cloud
-        engine.state.device[:, 0, :2] = engine.cloud_xy[rng.integers(len(engine.cloud_xy), size=n)]
-        engine.state.clock[:, 0] = engine.start_s + 1.0
+        engine = venv.engine
+        if searching:  # as bench_env.py: every device over the cloud
+            picks = rng.integers(len(engine.cloud_xy), size=n)
+            engine.state.device[:, 0, :2] = engine.cloud_xy[picks]
+            engine.state.clock[:, 0] = engine.start_s + 1.0
         venv.step(actions)
         start = time.perf_counter()
         for _ in range(30):
@@ -85,6 +88,14 @@ def _search() -> Callable[[], float]:
         return 30 * n / (time.perf_counter() - start) / 1e6
 
     return rate
+
+
+def _search() -> Callable[[], float]:
+    return _vector(searching=True)
+
+
+def _ship() -> Callable[[], float]:
+    return _vector(searching=False)
 
 
 def _multi() -> Callable[[], float]:
@@ -108,7 +119,13 @@ def _multi() -> Callable[[], float]:
     return lambda: _rate(step, 1.0) / 1e3
 
 
-WORKLOADS = {"drift": _drift, "single": _single, "search": _search, "multi": _multi}
+WORKLOADS = {
+    "drift": _drift,
+    "single": _single,
+    "search": _search,
+    "ship": _ship,
+    "multi": _multi,
+}
 
 
 def serve(workload: str) -> None:
