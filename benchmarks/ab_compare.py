@@ -67,27 +67,16 @@ def _single() -> Callable[[], float]:
 
 
 def _vector(searching: bool) -> Callable[[], float]:
+    sys.path.insert(0, str(Path(__file__).parent))
+    from bench_env import vector_rate
+
     from subsearch_env.envs import SubSearchVectorEnv
 
     n = 1024
     venv = SubSearchVectorEnv(num_envs=n)
     rng = np.random.default_rng(0)
     actions = rng.uniform(-1, 1, (n, 2)).astype(np.float32)
-
-    def rate() -> float:
-        venv.reset(seed=0)
-        engine = venv.engine
-        if searching:  # as bench_env.py: every device over the cloud
-            picks = rng.integers(len(engine.cloud_xy), size=n)
-            engine.state.device[:, 0, :2] = engine.cloud_xy[picks]
-            engine.state.clock[:, 0] = engine.start_s + 1.0
-        venv.step(actions)
-        start = time.perf_counter()
-        for _ in range(30):
-            venv.step(actions)
-        return 30 * n / (time.perf_counter() - start) / 1e6
-
-    return rate
+    return lambda: vector_rate(venv, actions, rng, searching) / 1e6
 
 
 def _search() -> Callable[[], float]:

@@ -28,6 +28,24 @@ def _single(env: gym.Env, steps: int, actions: np.ndarray) -> float:
     return steps / (time.perf_counter() - start)
 
 
+def vector_rate(
+    venv: SubSearchVectorEnv, actions: np.ndarray, rng: np.random.Generator, searching: bool
+) -> float:
+    """Device-steps/s of 30 steps after a reset: from the host ship, or ``searching`` with every
+    device put over the cloud (benchmark only), where looks cost most."""
+    venv.reset(seed=0)
+    if searching:
+        engine = venv.engine
+        picks = rng.integers(engine.cloud_xy.shape[0], size=venv.num_envs)
+        engine.state.device[:, 0, :2] = engine.cloud_xy[picks]
+        engine.state.clock[:, 0] = engine.start_s + 1.0
+    venv.step(actions)
+    start = time.perf_counter()
+    for _ in range(30):
+        venv.step(actions)
+    return 30 * venv.num_envs / (time.perf_counter() - start)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--steps", type=int, default=20000)
@@ -47,21 +65,8 @@ def main() -> None:
     venv = SubSearchVectorEnv(num_envs=n)
     batch_actions = rng.uniform(-1, 1, (n, 2)).astype(np.float32)
 
-    def vector_rate(searching: bool) -> float:
-        venv.reset(seed=0)
-        if searching:  # benchmark only: put every device over the cloud, where looks cost most
-            engine = venv.engine
-            picks = rng.integers(engine.cloud_xy.shape[0], size=n)
-            engine.state.device[:, 0, :2] = engine.cloud_xy[picks]
-            engine.state.clock[:, 0] = engine.start_s + 1.0
-        venv.step(batch_actions)
-        start = time.perf_counter()
-        for _ in range(30):
-            venv.step(batch_actions)
-        return 30 * n / (time.perf_counter() - start)
-
-    vec_rates = [vector_rate(False) for _ in range(args.repeats)]
-    search_rates = [vector_rate(True) for _ in range(args.repeats)]
+    vec_rates = [vector_rate(venv, batch_actions, rng, False) for _ in range(args.repeats)]
+    search_rates = [vector_rate(venv, batch_actions, rng, True) for _ in range(args.repeats)]
     reset_times = []
     for _ in range(args.repeats):
         start = time.perf_counter()
@@ -79,9 +84,9 @@ def main() -> None:
                 "single_env_steps_per_s_unwrapped_median": round(statistics.median(raw_rates)),
                 "single_env_steps_per_s_gym_make_median": round(statistics.median(made_rates)),
                 f"vector_env_{n}_device_steps_per_s_median": round(statistics.median(vec_rates)),
-        f"vector_env_{n}_searching_device_steps_per_s_median": round(
-            statistics.median(search_rates)
-        ),
+                f"vector_env_{n}_searching_device_steps_per_s_median": round(
+                    statistics.median(search_rates)
+                ),
                 "vector_reset_ms_per_env_median": round(1e3 * statistics.median(reset_times), 4),
                 "single_reset_ms_median": round(1e3 * statistics.median(single_reset), 4),
                 "peak_rss_mib": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024),
