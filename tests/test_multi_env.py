@@ -17,6 +17,7 @@ from baselines.multi import MULTI_BASELINES, evaluate_team, make_team
 from subsearch_env import ConfigError, multi_search_v0
 from subsearch_env.config import from_mapping, load_yaml
 from subsearch_env.envs import SubSearchEnv
+from subsearch_env.envs.core import N_FEATURES, fill_coarse, observe
 from subsearch_env.envs.multi_env import MultiSearchEnv
 from subsearch_env.envs.sb3 import MultiSearchVecEnvSB3
 
@@ -126,6 +127,48 @@ def test_one_belief_fuses_every_devices_looks() -> None:
     assert min(singles) > 0.0
     assert pos >= max(singles) - 1e-12
     assert pos > max(singles)  # the two swept different water
+
+
+def test_each_device_observes_the_team_map_and_its_own_window() -> None:
+    """The observation's maps against the raster read directly, for windows inside, across and
+    beyond the grid's edges: the coarse map is each block's mass over the largest, the same for
+    every device; the window each cell's mass scaled to a block's, clipped at 1, zero off the
+    grid."""
+    env = multi_search_v0.parallel_env(devices=("rov", "auv", "sonar", "rov"), **FAST)
+    env.reset(seed=0)
+    engine, s = env.engine, env.engine.state
+    grid, p = engine.grid, engine.params
+    n_c, w, cell = p.coarse_cells, p.window_cells, grid.cell_m
+    # a raster with mass everywhere, so that windows at the edges mix cells and zeros
+    engine.raster[0] = np.random.default_rng(0).random(grid.shape)
+    fill_coarse(engine.raster, engine.block_x, engine.block_y, 0, 0, grid.n_x - 1, 0,
+                grid.n_y - 1, engine.coarse)  # fmt: skip
+    cells = np.array([  # each device's cell (i, j)
+        (grid.n_x // 2, grid.n_y // 2),  # inside
+        (1, grid.n_y - 3),  # across two edges
+        (-4, grid.n_y // 2),  # straddling the first row
+        (-40, -40),  # far off the grid
+    ])
+    s.device[0, :, 0] = grid.origin_x_m + (cells[:, 0] + 0.5) * cell
+    s.device[0, :, 1] = grid.origin_y_m + (cells[:, 1] + 0.5) * cell
+    observe(s.device, s.clock, engine.raster, engine.coarse, engine.agent, p, engine._obs)
+
+    top = engine.coarse[0].max()
+    cell_scale = grid.n_x * grid.n_y / (n_c * n_c) / top
+    padded = np.zeros((grid.n_x + 2 * 64, grid.n_y + 2 * 64))  # the grid, zeros around it
+    padded[64:-64, 64:-64] = np.minimum(engine.raster[0] * cell_scale, 1.0)
+    start = N_FEATURES + n_c * n_c
+    for a, (i, j) in enumerate(cells):
+        row = engine._obs[0, a]
+        np.testing.assert_allclose(
+            row[N_FEATURES:start], (engine.coarse[0] / top).ravel(), rtol=1e-6
+        )
+        i0, j0 = i - w // 2 + 64, j - w // 2 + 64
+        window = padded[i0 : i0 + w, j0 : j0 + w] if i0 >= 0 and j0 >= 0 else np.zeros((w, w))
+        np.testing.assert_allclose(row[start : start + w * w], window.ravel(), rtol=1e-6)
+    windows = engine._obs[0, :, start : start + w * w]
+    assert (windows[:3] > 0).any(axis=1).all() and (windows[1:3] == 0).any(axis=1).all()
+    assert (windows[3] == 0).all() and (windows == 1.0).any()  # clipped somewhere
 
 
 def test_several_targets_end_the_episode_only_when_all_are_found() -> None:
