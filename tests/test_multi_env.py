@@ -155,16 +155,17 @@ def test_each_device_observes_the_team_map_and_its_own_window() -> None:
 
     top = engine.coarse[0].max()
     cell_scale = grid.n_x * grid.n_y / (n_c * n_c) / top
-    padded = np.zeros((grid.n_x + 2 * 64, grid.n_y + 2 * 64))  # the grid, zeros around it
-    padded[64:-64, 64:-64] = np.minimum(engine.raster[0] * cell_scale, 1.0)
+    pad = 64  # cells of zeros around the grid: more than any window here reaches past it
+    padded = np.zeros((grid.n_x + 2 * pad, grid.n_y + 2 * pad))
+    padded[pad:-pad, pad:-pad] = np.minimum(engine.raster[0] * cell_scale, 1.0)
     start = N_FEATURES + n_c * n_c
     for a, (i, j) in enumerate(cells):
         row = engine._obs[0, a]
         np.testing.assert_allclose(
             row[N_FEATURES:start], (engine.coarse[0] / top).ravel(), rtol=1e-6
         )
-        i0, j0 = i - w // 2 + 64, j - w // 2 + 64
-        window = padded[i0 : i0 + w, j0 : j0 + w] if i0 >= 0 and j0 >= 0 else np.zeros((w, w))
+        i0, j0 = i - w // 2 + pad, j - w // 2 + pad
+        window = padded[i0 : i0 + w, j0 : j0 + w]
         np.testing.assert_allclose(row[start : start + w * w], window.ravel(), rtol=1e-6)
     windows = engine._obs[0, :, start : start + w * w]
     assert (windows[:3] > 0).any(axis=1).all() and (windows[1:3] == 0).any(axis=1).all()
