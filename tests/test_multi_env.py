@@ -143,12 +143,14 @@ def test_each_device_observes_the_team_map_and_its_own_window() -> None:
     engine.raster[0] = np.random.default_rng(0).random(grid.shape)
     fill_coarse(engine.raster, engine.block_x, engine.block_y, 0, 0, grid.n_x - 1, 0,
                 grid.n_y - 1, engine.coarse)  # fmt: skip
-    cells = np.array([  # each device's cell (i, j)
-        (grid.n_x // 2, grid.n_y // 2),  # inside
-        (1, grid.n_y - 3),  # across two edges
-        (-4, grid.n_y // 2),  # straddling the first row
-        (-40, -40),  # far off the grid
-    ])
+    cells = np.array(
+        [  # each device's cell (i, j)
+            (grid.n_x // 2, grid.n_y // 2),  # inside
+            (1, grid.n_y - 3),  # across two edges
+            (-4, grid.n_y // 2),  # straddling the first row
+            (-40, -40),  # far off the grid
+        ]
+    )
     s.device[0, :, 0] = grid.origin_x_m + (cells[:, 0] + 0.5) * cell
     s.device[0, :, 1] = grid.origin_y_m + (cells[:, 1] + 0.5) * cell
     observe(s.device, s.clock, engine.raster, engine.coarse, engine.agent, p, engine._obs)
