@@ -58,7 +58,10 @@ def main() -> None:
     raw = SubSearchEnv()
     made = gym.make("SubSearch-v0")
     _single(raw, 200, actions)  # compile / load the cached kernels
+    cpu_s, wall_s = time.process_time(), time.perf_counter()
     raw_rates = [_single(raw, args.steps, actions) for _ in range(args.repeats)]
+    # above 1: some thread spins beside the env, and worker processes would fight over cores
+    cpu_per_wall = (time.process_time() - cpu_s) / (time.perf_counter() - wall_s)
     made_rates = [_single(made, args.steps, actions) for _ in range(args.repeats)]
 
     n = args.num_envs
@@ -83,6 +86,7 @@ def main() -> None:
             {
                 "single_env_steps_per_s_unwrapped_median": round(statistics.median(raw_rates)),
                 "single_env_steps_per_s_gym_make_median": round(statistics.median(made_rates)),
+                "single_env_cpu_s_per_wall_s": round(cpu_per_wall, 2),
                 f"vector_env_{n}_device_steps_per_s_median": round(statistics.median(vec_rates)),
                 f"vector_env_{n}_searching_device_steps_per_s_median": round(
                     statistics.median(search_rates)

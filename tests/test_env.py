@@ -97,6 +97,19 @@ def test_vector_env_equals_single_envs() -> None:
             assert (vterm[i], vtrunc[i]) == (terminated, truncated)
 
 
+def test_forked_workers_of_an_async_vector_env_run_after_a_parallel_parent() -> None:
+    # numba's OpenMP layer kills a forked child that runs a parallel kernel once its parent
+    # has (Gymnasium's AsyncVectorEnv forks on Linux): a single env's kernels are serial.
+    SubSearchVectorEnv(num_envs=2, **FAST).reset(seed=0)  # the parent's parallel kernels
+    envs = gym.vector.AsyncVectorEnv([lambda: gym.make("SubSearch-v0", **FAST)] * 2, context="fork")
+    try:
+        envs.reset(seed=0)
+        for _ in range(3):
+            envs.step(envs.action_space.sample())
+    finally:
+        envs.close()
+
+
 def test_random_policy_many_episodes_stay_finite() -> None:
     env = SubSearchEnv(decision_interval_s=900.0, **FAST)
     env.reset(seed=0)

@@ -220,6 +220,24 @@ def test_render_draws_every_device() -> None:
     env.close()
 
 
+@pytest.mark.parametrize(
+    ("action_type", "hold", "east"),
+    [("continuous", np.zeros(2), np.array([0.0, 1.0])), ("discrete", 8, 2)],
+)
+def test_the_live_devices_act_once_one_is_spent(action_type: str, hold: Any, east: Any) -> None:
+    env = multi_search_v0.parallel_env(devices=["rov", "auv"], action_type=action_type, **QUICK)
+    env.reset(seed=0)
+    env.engine.state.targets[0] = -1e5  # nobody finds it
+    while "rov_0" in env.agents:
+        env.step(dict.fromkeys(env.agents, hold))
+    device = env.engine.state.device[0]
+    rov_before, auv_before = device[0].copy(), device[1].copy()
+    env.step({"auv_1": east})
+    assert np.array_equal(device[0], rov_before)  # back aboard: it no longer moves
+    moved = device[1, :2] - auv_before[:2]
+    assert moved[1] > 0.0 and abs(moved[0]) < moved[1]  # the AUV turns and runs east
+
+
 def test_bad_actions_fail_clearly() -> None:
     env = multi_search_v0.parallel_env(**QUICK)
     env.reset(seed=0)
@@ -237,6 +255,8 @@ def test_bad_actions_fail_clearly() -> None:
         env.step(dict.fromkeys(env.agents, go))
     with pytest.raises(ValueError, match=r"not alive: \['rov_0'\]"):
         env.step(dict.fromkeys(["rov_0", *env.agents], go))
+    with pytest.raises(ValueError, match=r"action of auv_1: must have shape \(2,\)"):
+        env.step({"auv_1": np.zeros(3), "sonar_2": go})
     discrete = multi_search_v0.parallel_env(action_type="discrete", devices=["rov"], **QUICK)
     discrete.reset(seed=0)
     with pytest.raises(ValueError, match="action of rov_0: must be an integer"):

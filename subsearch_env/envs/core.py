@@ -29,6 +29,7 @@ __all__ = [
     "discrete_actions",
     "fill_coarse",
     "observe",
+    "observe_one",
     "step_batch",
     "step_one",
 ]
@@ -353,3 +354,6 @@ def observe(
     """
     for e in numba.prange(device.shape[0]):
         _observe_episode(e, device, clock, raster, coarse, agent, p, obs)
+
+
+observe_one = _serial_twin(observe, "observe_one")

@@ -31,6 +31,7 @@ from .core import (
     discrete_actions,
     fill_coarse,
     observe,
+    observe_one,
     step_batch,
     step_one,
 )
@@ -202,7 +203,10 @@ class SearchEngine:
         self._terminated = np.zeros(e, dtype=np.bool_)
         self._truncated = np.zeros(e, dtype=np.bool_)
         self._commands = np.zeros((e, self.n_agents, 2))
-        self._kernel = step_one if e == 1 else step_batch
+        # One episode runs serially: a parallel region would leave a worker spinning on the
+        # other core for milliseconds after each call, and numba's OpenMP layer kills a forked
+        # worker process (an AsyncVectorEnv's) that runs one after its parent has.
+        self._kernel, self._observe = (step_one, observe_one) if e == 1 else (step_batch, observe)
         st = self.state
         # Every buffer the kernel edits lives as long as the engine: bound once, since a step
         # of a single env costs about as much as gathering 25 attributes.
@@ -273,7 +277,9 @@ class SearchEngine:
             self.belief.weights[rows] = self.priors[self.variant[rows]]
         self.belief.mass[rows] = 1.0
         self.coarse[rows] = self.prior_coarse[self.variant[rows]]
-        observe(s.device, s.clock, self.raster, self.coarse, self.agent, self.params, self._obs)
+        self._observe(
+            s.device, s.clock, self.raster, self.coarse, self.agent, self.params, self._obs
+        )
         return self._obs.copy()
 
     def commands(self, actions: np.ndarray) -> np.ndarray:

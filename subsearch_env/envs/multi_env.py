@@ -178,6 +178,9 @@ class MultiSearchEnv(Rendered, ParallelEnv):
         # the engine's action layout, (1, A) or (1, A, 2); a spent device's entry is ignored
         n = engine.n_agents
         self._actions = np.full((1, n), _HOLD) if self._discrete else np.zeros((1, n, 2))
+        # what a spent device's slot is given, so the team's actions fill the layout in one go
+        self._idle_action = _HOLD if self._discrete else np.zeros(2)
+        self._alive: set[str] = set()
         self._all = np.ones(1, dtype=bool)
         self._np_random: np.random.Generator | None = None
         self._next_leave_s = 0.0
@@ -203,6 +206,7 @@ class MultiSearchEnv(Rendered, ParallelEnv):
             self._np_random, _ = seeding.np_random(seed)
         obs = self.engine.reset(self._all, self.np_random)[0]
         self.agents = self.possible_agents.copy()
+        self._alive = set(self.agents)
         self._next_leave_s = min(self._leaves_at_s)  # the first device to be spent leaves then
         self._actions[:] = _HOLD if self._discrete else 0.0
         self._tracks = [self.engine.state.device[0, :, :2].copy()]
@@ -232,7 +236,10 @@ class MultiSearchEnv(Rendered, ParallelEnv):
         truncated = engine._truncated.item(0)
         elapsed_s = engine.state.clock.item(0)
         index, leaves_at_s = self._index, self._leaves_at_s
-        observations = {a: rows[index[a]] for a in acting}
+        if len(acting) == len(rows):
+            observations = dict(zip(acting, rows))
+        else:
+            observations = {a: rows[index[a]] for a in acting}
         rewards = dict.fromkeys(acting, reward)
         terminations = dict.fromkeys(acting, terminated)
         if terminated:
@@ -242,18 +249,23 @@ class MultiSearchEnv(Rendered, ParallelEnv):
             truncations = dict.fromkeys(acting, True)
             self.agents = []
         elif elapsed_s < self._next_leave_s:
-            truncations = dict.fromkeys(acting, False)
+            truncations = terminations.copy()  # all False
         else:
             truncations = {a: elapsed_s >= leaves_at_s[index[a]] for a in acting}
             self.agents = [a for a in acting if not truncations[a]]
+            self._alive = set(self.agents)
             self._next_leave_s = min((leaves_at_s[index[a]] for a in self.agents), default=0.0)
         return observations, rewards, terminations, truncations, self._infos(acting)
 
     def _commands_of(self, actions: Mapping[str, Any], acting: list[str]) -> np.ndarray:
         """The engine's velocity commands (1, A, 2) for ``actions``: one per live agent, nothing
-        else. The entries of spent devices keep their last action; the kernel skips them."""
+        else. A spent device's entry holds still; the kernel skips it."""
         try:
-            values = [actions[a] for a in acting]
+            if len(acting) == self.engine.n_agents:  # ``agents`` keeps the fleet's order
+                values = [actions[a] for a in acting]
+            else:  # the fleet's layout whole: one assignment, no scatter into it
+                alive, idle = self._alive, self._idle_action
+                values = [actions[a] if a in alive else idle for a in self.possible_agents]
         except (KeyError, TypeError):
             values = None
         if values is None or len(actions) != len(acting):
@@ -264,13 +276,13 @@ class MultiSearchEnv(Rendered, ParallelEnv):
             stacked = np.asarray(values)
         except ValueError:  # ragged: some action has the wrong shape
             stacked = None
-        shape, kinds = ((len(acting),), "iu") if self._discrete else ((len(acting), 2), "fiu")
-        if stacked is None or stacked.shape != shape or stacked.dtype.kind not in kinds:
-            stacked = self._each_checked(values, acting)
-        if len(acting) == self.engine.n_agents:  # ``agents`` keeps the fleet's order
-            self._actions[0] = stacked
-        else:
-            self._actions[0, [self._index[a] for a in acting]] = stacked
+        if (
+            stacked is None
+            or stacked.shape != self._actions.shape[1:]
+            or stacked.dtype.kind not in ("iu" if self._discrete else "fiu")
+        ):
+            self._refuse_actions([actions[a] for a in acting], acting)
+        self._actions[...] = stacked
         # discrete: the engine checks the range and looks the headings up
         return self.engine.commands(self._actions) if self._discrete else self._actions
 
@@ -293,9 +305,8 @@ class MultiSearchEnv(Rendered, ParallelEnv):
             f"no action for {sorted(set(acting) - set(actions))}: every live agent acts each step"
         )
 
-    def _each_checked(self, values: list[Any], acting: list[str]) -> np.ndarray:
-        """``values`` as one array, (n,) or (n, 2), taken one by one; raises naming the first
-        agent whose action is malformed."""
+    def _refuse_actions(self, values: list[Any], acting: list[str]) -> None:
+        """Raise the error that names the first agent whose action is malformed."""
         for agent, action in zip(acting, values):
             a = np.asarray(action)
             if self._discrete:
@@ -310,7 +321,7 @@ class MultiSearchEnv(Rendered, ParallelEnv):
                     f"action of {agent}: must be two numbers (north, east velocity in cruise "
                     f"speeds), got {action!r}"
                 )
-        return np.array([np.asarray(action) for action in values])
+        raise ValueError(f"actions: must be one per live agent, all alike, got {values!r}")
 
     def _infos(self, agents: list[str]) -> dict[str, dict[str, Any]]:
         engine = self.engine
