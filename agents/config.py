@@ -112,7 +112,7 @@ class PPOSection(Config):
     batch_size: int = bounded(2048, ge=2)
     n_epochs: int = bounded(5, ge=1)
     learning_rate: float = bounded(1e-4, gt=0.0)
-    learning_rate_final: float | None = bounded(1e-5, gt=0.0)
+    learning_rate_final: float | None = bounded(5.5e-5, gt=0.0)
     gamma: float = bounded(0.995, gt=0.0, le=1.0)
     gae_lambda: float = bounded(0.95, ge=0.0, le=1.0)
     clip_range: float = bounded(0.2, gt=0.0)

@@ -29,9 +29,10 @@ Per policy (``DIR/results.json``, ``DIR/summary.md``, ``DIR/pt.png``):
 Stone's bound (``subsearch_env.search.stone``): the prior is the cloud's histogram on the
 belief grid; a definite-range sensor sweeps its swath 2 h tan(theta) with p_d per pass, an
 inverse-cube one is bounded by the exponential law at its sweep width; speed is the cruise
-speed. Effort starts after the deployment and the straight run from the host ship until the
-sensor's reach first touches a cell holding prior mass: no path can look sooner. P* stops
-growing at T, when the device must stop.
+speed. A cell can take effort only once the device can have reached it: after the deployment
+and the straight run from the host ship until the sensor's reach first touches the cell (one
+time for all cells, the nearest holding mass, for an inverse-cube sensor). No path looks
+sooner. P* stops growing at T, when the device must stop.
 
 results.json (``schema`` :data:`SCHEMA`): ``command``, ``config`` (an
 :class:`EvaluationConfig`), ``device``, ``horizon_h``, ``time_grid_h``, ``wall_s``;
@@ -236,14 +237,14 @@ def run_episodes(
     return EpisodeOutcomes(found, time_s, cost_usd, time.perf_counter() - started)
 
 
-def _distance_to_mass_m(prior: NDArray, setup: SearchSetup) -> float:
-    """From the host ship (the origin) to the nearest grid cell holding prior mass, metres."""
+def _cell_distances_m(setup: SearchSetup) -> NDArray[np.float64]:
+    """From the host ship (the origin) to the nearest point of each grid cell (n_x, n_y), m."""
     g = setup.grid
-    i, j = np.nonzero(prior > 0.0)
-    low_x, low_y = g.origin_x_m + i * g.cell_m, g.origin_y_m + j * g.cell_m
+    low_x = g.origin_x_m + g.cell_m * np.arange(g.n_x)[:, None]
+    low_y = g.origin_y_m + g.cell_m * np.arange(g.n_y)[None, :]
     dx = np.maximum(np.maximum(low_x, -(low_x + g.cell_m)), 0.0)
     dy = np.maximum(np.maximum(low_y, -(low_y + g.cell_m)), 0.0)
-    return float(np.sqrt(np.min(dx * dx + dy * dy)))
+    return np.hypot(dx, dy)
 
 
 def stone_reference(setup: SearchSetup, times_s: NDArray[np.float64]) -> StoneBound:
@@ -260,10 +261,12 @@ def stone_reference(setup: SearchSetup, times_s: NDArray[np.float64]) -> StoneBo
     width_m = sensor.swath_width_m if definite else sensor.sweep_width_m
     detection = "definite" if definite else "exponential"
     extra = {"pass_probability": sensor.detection_probability} if definite else {}
+    reached_s = (
+        setup.deployment_s + np.maximum(_cell_distances_m(setup) - sensor.reach_m, 0.0) / speed
+    )
     bounds = []
     for prior in setup.priors:
-        approach_m = max(_distance_to_mass_m(prior, setup) - sensor.reach_m, 0.0)
-        transit_s = setup.deployment_s + approach_m / speed
+        transit_s = reached_s if definite else float(reached_s[prior > 0.0].min())
         bound = stone_bound(
             prior, setup.grid.cell_area_m2, width_m, speed, clock, detection, transit_s, **extra
         )
@@ -684,7 +687,6 @@ def _load_ppo(name: str, observation_space: Any, action_space: Any) -> Any:
     if not path.is_file():
         raise FileNotFoundError(f"policy {name!r}: no such model file {str(path)!r}")
     from stable_baselines3 import PPO
-
 
     try:
         model = PPO.load(path, device="cpu")

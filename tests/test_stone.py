@@ -98,34 +98,118 @@ def test_a_horizon_short_of_certainty_truncates_the_bound():
     assert cut.mean_time_lower_bound_s < full
 
 
-def test_no_search_beats_the_bound():
+@pytest.mark.parametrize("p_d", [0.6, 1.0])
+def test_one_time_per_cell_alike_is_one_transit(p_d):
+    p = np.random.default_rng(7).dirichlet(np.ones(30)).reshape(5, 6)
+    times = np.linspace(0.0, 6000.0, 601)
+    one = stone_bound(
+        p, AREA_M2, WIDTH_M, SPEED_MPS, times, "definite", 600.0, pass_probability=p_d
+    )
+    each = stone_bound(
+        p, AREA_M2, WIDTH_M, SPEED_MPS, times, "definite", np.full((5, 6), 600.0),
+        pass_probability=p_d,
+    )  # fmt: skip
+    np.testing.assert_allclose(each.pos, one.pos, atol=1e-12)
+    assert each.mean_time_lower_bound_s == pytest.approx(one.mean_time_lower_bound_s, rel=1e-12)
+    assert each.transit_s == 600.0
+
+
+def test_a_cell_out_of_reach_waits_for_the_searcher():
+    times = [0.0, 50.0, 100.0, 150.0, 200.0, 300.0]  # 100 s a cell
+    # the better cell within reach at once: it is swept first, the other one after it
+    first = stone_bound([0.6, 0.4], AREA_M2, WIDTH_M, SPEED_MPS, times, "definite", [0.0, 50.0])
+    np.testing.assert_allclose(first.pos, [0.0, 0.3, 0.6, 0.8, 1.0, 1.0])
+    assert first.mean_time_lower_bound_s == pytest.approx(70.0 + 20.0)
+    # the better cell out of reach until 50 s: the other is swept until then, finished last
+    late = stone_bound([0.4, 0.6], AREA_M2, WIDTH_M, SPEED_MPS, times, "definite", [0.0, 50.0])
+    np.testing.assert_allclose(late.pos, [0.0, 0.2, 0.5, 0.8, 1.0, 1.0])
+    assert late.mean_time_lower_bound_s == pytest.approx(45.0 + 50.0 + 5.0)
+    assert late.transit_s == 0.0
+
+
+def test_reachability_bound_is_the_linear_programme_of_reachable_effort():
+    """Brute force: at each t, the most POS of any passes with, for every reach time s, at
+    most W v (t - s) of effort on the cells reached from s on (what any path obeys)."""
+    rng = np.random.default_rng(9)
+    times = np.array([50.0, 150.0, 250.0, 400.0, 700.0, 1000.0])
+    for _ in range(10):
+        p, reach_s, p_d = rng.dirichlet(np.ones(8)), rng.uniform(0.0, 300.0, 8), rng.uniform(0.5, 1)
+        bound = stone_bound(
+            p, AREA_M2, WIDTH_M, SPEED_MPS, times, "definite", reach_s, pass_probability=p_d
+        )
+        gains = np.outer(p, p_d * (1.0 - p_d) ** np.arange(6)).ravel()  # 6 passes a cell
+        cell = np.repeat(np.arange(8), 6)
+        for t, pos in zip(times, bound.pos):
+            starts = np.unique(reach_s)
+            best = optimize.linprog(
+                -gains,
+                A_ub=(reach_s[cell][None, :] >= starts[:, None]).astype(float),
+                b_ub=np.maximum(t - starts, 0.0) / 100.0,  # cells swept: 100 s a cell
+                bounds=[(0.0, 1.0)] * gains.size,
+                method="highs",
+            )
+            assert pos == pytest.approx(-best.fun, abs=1e-9)
+
+
+def test_reachability_tightens_the_bound_between_the_first_and_last_reach():
+    rng = np.random.default_rng(8)
+    p = rng.dirichlet(np.ones(40))
+    reach_s = rng.uniform(300.0, 3000.0, 40)
+    times = np.linspace(0.0, 8000.0, 801)
+    each = stone_bound(p, AREA_M2, WIDTH_M, SPEED_MPS, times, "definite", reach_s)
+    soonest = stone_bound(p, AREA_M2, WIDTH_M, SPEED_MPS, times, "definite", reach_s.min())
+    latest = stone_bound(p, AREA_M2, WIDTH_M, SPEED_MPS, times, "definite", reach_s.max())
+    assert (latest.pos <= each.pos + 1e-12).all() and (each.pos <= soonest.pos + 1e-12).all()
+    low, high = soonest.mean_time_lower_bound_s, latest.mean_time_lower_bound_s
+    assert low < each.mean_time_lower_bound_s < high
+
+
+def _lanes_from(start: np.ndarray, spacing: float) -> np.ndarray:
+    """A straight run from ``start``, then parallel tracks ``spacing`` apart over the cloud,
+    in 20 m steps."""
+    corners = [start]
+    for k, y in enumerate(np.arange(-300.0, 300.0, spacing)):
+        ends = [[-600.0, y], [600.0, y]]
+        corners += ends if k % 2 == 0 else ends[::-1]
+    corners = np.array(corners, dtype=np.float64)
+    path = [corners[0]]
+    for a, b in zip(corners[:-1], corners[1:]):
+        n = max(1, math.ceil(np.linalg.norm(b - a) / 20.0))
+        path += list(a + (b - a) * (np.arange(1, n + 1) / n)[:, None])
+    return np.array(path)
+
+
+@pytest.mark.parametrize("start", [(-600.0, -300.0), (-1500.0, 400.0)])
+def test_no_search_beats_the_bound(start):
+    """Parallel tracks at 0.75 m/s over the cloud, starting at its edge or 1 km off; each cell
+    can take effort from when the searcher's reach can first touch it."""
     rng = np.random.default_rng(6)
     cloud = rng.normal(0.0, [250.0, 120.0], size=(20000, 2))
     sensor = Sensor(altitude_m=20.0, beam_half_angle_deg=70.0, detection_probability=0.9)
     belief = belief_prior(cloud, BeliefConfig(kind="particles", cell_m=10.0), 1)
-    # parallel tracks at the swath's spacing, in 20 m steps, at 0.75 m/s
-    spacing = sensor.swath_width_m
-    corners = []
-    for k, y in enumerate(np.arange(-300.0, 300.0, spacing)):
-        ends = [[-600.0, y], [600.0, y]]
-        corners += ends if k % 2 == 0 else ends[::-1]
-    path = [corners[0]]
-    for a, b in zip(np.array(corners[:-1]), np.array(corners[1:])):
-        n = max(1, math.ceil(np.linalg.norm(b - a) / 20.0))
-        path += list(a + (b - a) * (np.arange(1, n + 1) / n)[:, None])
-    path = np.array(path)
+    path = _lanes_from(np.array(start), sensor.swath_width_m)
     pos, found = [0.0], 0.0
     for k, (a, b) in enumerate(zip(path[:-1], path[1:])):
         found += (1 - found) * update_belief(belief, a[None], b[None], sensor, first_step=k == 0)[0]
         pos.append(found)
     times = np.concatenate(([0.0], np.cumsum(np.linalg.norm(np.diff(path, axis=0), axis=1)))) / 0.75
-    prior = histogram(cloud, belief.grid)
-    cell_area = belief.grid.cell_area_m2
+    g = belief.grid
+    prior = histogram(cloud, g)
+    low_x = g.origin_x_m + g.cell_m * np.arange(g.n_x)[:, None] - start[0]
+    low_y = g.origin_y_m + g.cell_m * np.arange(g.n_y)[None, :] - start[1]
+    gap_m = np.hypot(
+        np.maximum(np.maximum(low_x, -(low_x + g.cell_m)), 0.0),
+        np.maximum(np.maximum(low_y, -(low_y + g.cell_m)), 0.0),
+    )
+    reach_s = np.maximum(gap_m - sensor.reach_m, 0.0) / 0.75
     p_d = sensor.detection_probability
-    bound = stone_bound(prior, cell_area, sensor.swath_width_m, 0.75, times, pass_probability=p_d)
+    bound = stone_bound(
+        prior, g.cell_area_m2, sensor.swath_width_m, 0.75, times, "definite", reach_s,
+        pass_probability=p_d,
+    )  # fmt: skip
     assert pos[-1] > 0.5
     # the first step's whole footprint comes on top of the swept strip
-    footprint_cells = math.pi * sensor.reach_m**2 / cell_area
+    footprint_cells = math.pi * sensor.reach_m**2 / g.cell_area_m2
     slack = p_d * np.sort(prior.ravel())[::-1][: math.ceil(footprint_cells)].sum()
     assert (np.array(pos) <= bound.pos + slack).all()
 
@@ -141,6 +225,12 @@ def test_no_search_beats_the_bound():
         ({"speed_mps": 0.0}, r"speed_mps = 0.0: must be > 0"),
         ({"speed_mps": math.inf}, r"speed_mps = inf: must be > 0"),
         ({"transit_s": -5.0}, r"transit_s = -5.0: must be >= 0"),
+        ({"transit_s": [0.0, 1.0, 2.0]}, r"one time for all cells or one per cell \(2\), got 3"),
+        ({"transit_s": [0.0, -1.0]}, "every cell's time must be finite and >= 0"),
+        (
+            {"transit_s": [0.0, 1.0], "detection": "exponential"},
+            "one time per cell applies to detection='definite' only",
+        ),
         ({"times_s": [10.0, 5.0]}, "times_s: must be non-decreasing"),
         ({"times_s": [-1.0]}, "times >= 0"),
         ({"detection": "random"}, "detection = 'random': must be 'definite' or 'exponential'"),

@@ -28,7 +28,7 @@ ppo:
   batch_size: 2048
   n_epochs: 5
   learning_rate: 1.0e-4       # gentle: PPO refines the cloned policy rather than replaces it
-  learning_rate_final: 1.0e-5   # linear anneal: steadier late updates
+  learning_rate_final: 5.5e-5   # linear anneal (the first half of 1e-4 -> 1e-5 over 10 M)
   gamma: 0.995                # 200-decision (6.7 h) horizon: a 12 h ROV dive is 360 decisions
   gae_lambda: 0.95
   clip_range: 0.2

@@ -25,6 +25,14 @@ until W v t is large against W.
 Cells are equal, of area ``cell_area_m2``, with probability spread uniformly within each. For
 a particle belief, rasterise it first (:func:`~.belief.rasterise`).
 
+Reachability (``definite``): ``transit_s`` may give each cell its own earliest look, the time
+the searcher can first reach it (launch, then the straight run from the host ship). Effort
+then falls, at every instant, on the best pass of the cells reachable by then. That myopic
+plan maximises POS at every t at once: in any plan, a better pass made later can swap with a
+worse one made sooner and stay feasible, since a cell once reachable stays so. No path looks
+at a cell before reaching it, so the bound still holds, and it is tighter than one transit for
+all cells.
+
 The mean time to find is bounded below by E[T] >= int_0^T (1 - POS*(t)) dt over the mission
 clock up to the horizon T = max(times_s): transit (POS* = 0) plus the search's share. Dropping
 the tail after T keeps it a lower bound. Both curves are integrated exactly, not on the grid.
@@ -32,6 +40,7 @@ the tail after T keeps it a lower bound. Both curves are integrated exactly, not
 
 from __future__ import annotations
 
+import heapq
 import math
 from dataclasses import dataclass
 from typing import Literal
@@ -52,7 +61,7 @@ class StoneBound:
     times_s: NDArray[np.float64]
     pos: NDArray[np.float64]
     mean_time_lower_bound_s: float  # int_0^max(times_s) (1 - POS*) dt, transit included
-    transit_s: float  # the part of the clock before search effort starts
+    transit_s: float  # the part of the clock before search effort starts (on any cell)
 
 
 def stone_bound(
@@ -62,7 +71,7 @@ def stone_bound(
     speed_mps: float,
     times_s: ArrayLike,
     detection: Literal["definite", "exponential"] = "definite",
-    transit_s: float = 0.0,
+    transit_s: float | ArrayLike = 0.0,
     *,
     pass_probability: float = 1.0,
 ) -> StoneBound:
@@ -70,6 +79,8 @@ def stone_bound(
 
     ``probabilities`` of any shape must be finite, >= 0 and sum to 1; ``times_s`` is a
     non-decreasing grid on the mission clock, seconds from the searcher leaving the host ship.
+    ``transit_s``: when effort can start, one time for every cell or, ``definite`` only, one
+    per cell (the shape of ``probabilities``: each cell's earliest look).
     """
     p = np.asarray(probabilities, dtype=np.float64).ravel()
     if p.size == 0 or not np.isfinite(p).all() or (p < 0.0).any():
@@ -83,8 +94,20 @@ def stone_bound(
     ):
         if not (math.isfinite(value) and value > 0.0):
             raise ValueError(f"{name} = {value!r}: must be > 0")
-    if not (math.isfinite(transit_s) and transit_s >= 0.0):
-        raise ValueError(f"transit_s = {transit_s!r}: must be >= 0")
+    release_s = np.asarray(transit_s, dtype=np.float64)
+    if release_s.ndim == 0:
+        if not (math.isfinite(transit_s) and transit_s >= 0.0):
+            raise ValueError(f"transit_s = {transit_s!r}: must be >= 0")
+    elif detection != "definite":
+        raise ValueError(
+            "transit_s: one time per cell applies to detection='definite' only; give one time"
+        )
+    elif release_s.size != p.size:
+        raise ValueError(
+            f"transit_s: one time for all cells or one per cell ({p.size}), got {release_s.size}"
+        )
+    elif not np.isfinite(release_s).all() or (release_s < 0.0).any():
+        raise ValueError("transit_s: every cell's time must be finite and >= 0")
     times = np.asarray(times_s, dtype=np.float64)
     if times.ndim != 1 or times.size == 0 or not np.isfinite(times).all() or (times < 0).any():
         raise ValueError("times_s: must be a non-empty 1-D array of finite times >= 0")
@@ -93,23 +116,26 @@ def stone_bound(
     if not 0.0 < pass_probability <= 1.0:
         raise ValueError(f"pass_probability = {pass_probability!r}: must be in (0, 1]")
 
+    if detection not in ("definite", "exponential"):
+        raise ValueError(f"detection = {detection!r}: must be 'definite' or 'exponential'")
+    if detection == "exponential" and pass_probability != 1.0:
+        raise ValueError(
+            "pass_probability: applies to detection='definite' only; for 'exponential' "
+            "put imperfect detection into sweep_width_m"
+        )
     # effort in cell areas swept: c(t) = W v (t - transit)+ / a
     cells_per_s = sweep_width_m * speed_mps / cell_area_m2
+    if release_s.ndim > 0:
+        held = p > 0.0
+        return _reachable(p[held], release_s.ravel()[held], pass_probability, cells_per_s, times)
     coverage = cells_per_s * np.maximum(times - transit_s, 0.0)
     horizon_s = float(times[-1])
     horizon_coverage = cells_per_s * max(horizon_s - transit_s, 0.0)
     p = np.sort(p[p > 0.0])[::-1]
     if detection == "definite":
         pos, missed = _definite(p, pass_probability, coverage, horizon_coverage)
-    elif detection == "exponential":
-        if pass_probability != 1.0:
-            raise ValueError(
-                "pass_probability: applies to detection='definite' only; for 'exponential' "
-                "put imperfect detection into sweep_width_m"
-            )
-        pos, missed = _exponential(p, coverage, horizon_coverage)
     else:
-        raise ValueError(f"detection = {detection!r}: must be 'definite' or 'exponential'")
+        pos, missed = _exponential(p, coverage, horizon_coverage)
     search_s = missed / cells_per_s
     return StoneBound(
         times_s=times,
@@ -162,3 +188,51 @@ def _exponential(p: NDArray, coverage: NDArray, horizon: float) -> tuple[NDArray
     ka, a, b = k[used], start[used], end[used]
     missed = float(np.sum((1.0 - mass_cum[ka - 1]) * (b - a) + ka * ka * (mu(a, ka) - mu(b, ka))))
     return np.clip(pos, 0.0, 1.0), missed
+
+
+def _reachable(
+    p: NDArray, release_s: NDArray, pass_probability: float, cells_per_s: float, times: NDArray
+) -> StoneBound:
+    """The myopic plan of passes when cell j takes effort only from release_s[j] (module
+    docstring). A pass gains at a constant rate, so POS is piecewise linear in time between
+    the knots where the pass under way ends or a cell comes within reach."""
+    miss = 1.0 - pass_probability
+    passes = math.ceil(math.log(_PASS_TOLERANCE) / math.log(miss)) if miss > 0.0 else 1
+    order = np.argsort(release_s, kind="stable")
+    horizon_s = float(times[-1])
+    offer: list[tuple[float, int, int, float]] = []  # (-gain per cell area, cell, pass, left)
+    knots_t, knots_pos = [0.0], [0.0]
+    t, pos, released = 0.0, 0.0, 0
+    while t < horizon_s:
+        while released < order.size and release_s[order[released]] <= t:
+            j = int(order[released])
+            heapq.heappush(offer, (-p[j] * pass_probability, j, 0, 1.0))
+            released += 1
+        next_release = float(release_s[order[released]]) if released < order.size else math.inf
+        if not offer:
+            if math.isinf(next_release):
+                break
+            t = min(next_release, horizon_s)  # nothing within reach yet: POS waits
+        else:
+            neg_gain, j, n, left = heapq.heappop(offer)
+            end = min(t + left / cells_per_s, next_release, horizon_s)
+            swept = (end - t) * cells_per_s
+            pos -= neg_gain * swept
+            t = end
+            if left - swept > 1e-12:  # cut short by a cell coming within reach, or the horizon
+                heapq.heappush(offer, (neg_gain, j, n, left - swept))
+            elif n + 1 < passes:
+                heapq.heappush(offer, (neg_gain * miss, j, n + 1, 1.0))
+        knots_t.append(t)
+        knots_pos.append(pos)
+    knots_t.append(horizon_s)
+    knots_pos.append(pos)
+    curve_t, curve_pos = np.array(knots_t), np.minimum(np.array(knots_pos), 1.0)
+    unfound = 1.0 - curve_pos
+    missed = float(0.5 * np.sum((unfound[1:] + unfound[:-1]) * np.diff(curve_t)))
+    return StoneBound(
+        times_s=times,
+        pos=np.interp(times, curve_t, curve_pos),
+        mean_time_lower_bound_s=missed,
+        transit_s=float(min(release_s.min(), horizon_s)),
+    )
