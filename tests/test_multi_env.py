@@ -232,6 +232,8 @@ def test_the_live_devices_act_once_one_is_spent(action_type: str, hold: Any, eas
         env.step(dict.fromkeys(env.agents, hold))
     device = env.engine.state.device[0]
     rov_before, auv_before = device[0].copy(), device[1].copy()
+    with pytest.raises(ValueError, match="action of auv_1"):
+        env.step({"auv_1": np.array([True, False]) if action_type == "continuous" else True})
     env.step({"auv_1": east})
     assert np.array_equal(device[0], rov_before)  # back aboard: it no longer moves
     moved = device[1, :2] - auv_before[:2]
@@ -257,6 +259,8 @@ def test_bad_actions_fail_clearly() -> None:
         env.step(dict.fromkeys(["rov_0", *env.agents], go))
     with pytest.raises(ValueError, match=r"action of auv_1: must have shape \(2,\)"):
         env.step({"auv_1": np.zeros(3), "sonar_2": go})
+    with pytest.raises(ValueError, match="action of auv_1: must be two numbers"):
+        env.step({"auv_1": np.array([True, False]), "sonar_2": np.array([False, True])})
     discrete = multi_search_v0.parallel_env(action_type="discrete", devices=["rov"], **QUICK)
     discrete.reset(seed=0)
     with pytest.raises(ValueError, match="action of rov_0: must be an integer"):

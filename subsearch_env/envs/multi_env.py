@@ -30,7 +30,7 @@ from .types import EnvConfig
 __all__ = ["DEFAULT_FLEET", "MultiSearchEnv", "env_config", "make_engine"]
 
 DEFAULT_FLEET = ("rov", "auv", "sonar")  # the paper's three selected devices (§7.3, Table 2)
-_HOLD = 8  # the discrete action that holds position: what a spent device is given
+_HOLD = 8  # the discrete action that holds position
 _LEAVES_AT = 5  # AGENT_COLUMNS index of leaves_at_s
 
 
@@ -178,8 +178,10 @@ class MultiSearchEnv(Rendered, ParallelEnv):
         # the engine's action layout, (1, A) or (1, A, 2); a spent device's entry is ignored
         n = engine.n_agents
         self._actions = np.full((1, n), _HOLD) if self._discrete else np.zeros((1, n, 2))
-        # what a spent device's slot is given, so the team's actions fill the layout in one go
-        self._idle_action = _HOLD if self._discrete else np.zeros(2)
+        # A spent device's slot in the team's array, so that it fills the layout in one go:
+        # bool, the type every other promotes over, so the array keeps the live actions' type
+        # (a team of bool actions is refused). The kernel skips the slot.
+        self._idle_action = np.False_ if self._discrete else np.zeros(2, dtype=bool)
         self._alive: set[str] = set()
         self._all = np.ones(1, dtype=bool)
         self._np_random: np.random.Generator | None = None
@@ -259,7 +261,7 @@ class MultiSearchEnv(Rendered, ParallelEnv):
 
     def _commands_of(self, actions: Mapping[str, Any], acting: list[str]) -> np.ndarray:
         """The engine's velocity commands (1, A, 2) for ``actions``: one per live agent, nothing
-        else. A spent device's entry holds still; the kernel skips it."""
+        else. The kernel skips a spent device's entry."""
         try:
             if len(acting) == self.engine.n_agents:  # ``agents`` keeps the fleet's order
                 values = [actions[a] for a in acting]
