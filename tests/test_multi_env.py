@@ -261,6 +261,10 @@ def test_bad_actions_fail_clearly() -> None:
         env.step({"auv_1": np.zeros(3), "sonar_2": go})
     with pytest.raises(ValueError, match="action of auv_1: must be two numbers"):
         env.step({"auv_1": np.array([True, False]), "sonar_2": np.array([False, True])})
+    fleet = multi_search_v0.parallel_env(action_type="discrete", **QUICK)
+    fleet.reset(seed=0)
+    with pytest.raises(ValueError, match=r"of types \['int64', 'uint64'\], which make no integer"):
+        fleet.step({"rov_0": np.uint64(1), "auv_1": np.int64(2), "sonar_2": np.int64(3)})
     discrete = multi_search_v0.parallel_env(action_type="discrete", devices=["rov"], **QUICK)
     discrete.reset(seed=0)
     with pytest.raises(ValueError, match="action of rov_0: must be an integer"):

@@ -137,8 +137,9 @@ def test_reachability_bound_is_the_linear_programme_of_reachable_effort():
         bound = stone_bound(
             p, AREA_M2, WIDTH_M, SPEED_MPS, times, "definite", reach_s, pass_probability=p_d
         )
-        gains = np.outer(p, p_d * (1.0 - p_d) ** np.arange(6)).ravel()  # 6 passes a cell
-        cell = np.repeat(np.arange(8), 6)
+        passes = math.ceil(math.log(1e-12) / math.log(1.0 - p_d))  # as many as the bound's
+        gains = np.outer(p, p_d * (1.0 - p_d) ** np.arange(passes)).ravel()
+        cell = np.repeat(np.arange(8), passes)
         for t, pos in zip(times, bound.pos):
             starts = np.unique(reach_s)
             best = optimize.linprog(
@@ -149,6 +150,26 @@ def test_reachability_bound_is_the_linear_programme_of_reachable_effort():
                 method="highs",
             )
             assert pos == pytest.approx(-best.fun, abs=1e-9)
+
+
+def test_reachability_ends_on_rounding_and_waits_past_the_horizon():
+    # a pass whose end time rounds: it must end, not be taken up again for nothing
+    args = ([0.5, 0.5], 1.0 / 0.9, 1.0, 1.0, [0.0, 30200.0], "definite")
+    each = stone_bound(*args, [3e4, 3e4])
+    assert each.mean_time_lower_bound_s == pytest.approx(
+        stone_bound(*args, 3e4).mean_time_lower_bound_s
+    )
+    # nothing within reach before the horizon: no search, the whole horizon unfound
+    never = stone_bound(
+        [0.5, 0.5], AREA_M2, WIDTH_M, SPEED_MPS, [0.0, 500.0], "definite", [600.0, 900.0]
+    )
+    assert (never.pos == 0.0).all()
+    assert never.mean_time_lower_bound_s == 500.0 and never.transit_s == 600.0
+    # a cell without mass takes no effort: the other's pass starts at once
+    empty = stone_bound(
+        [0.0, 1.0], AREA_M2, WIDTH_M, SPEED_MPS, [0.0, 100.0], "definite", [0.0, 0.0]
+    )
+    np.testing.assert_allclose(empty.pos, [0.0, 1.0])
 
 
 def test_reachability_tightens_the_bound_between_the_first_and_last_reach():
@@ -225,7 +246,7 @@ def test_no_search_beats_the_bound(start):
         ({"speed_mps": 0.0}, r"speed_mps = 0.0: must be > 0"),
         ({"speed_mps": math.inf}, r"speed_mps = inf: must be > 0"),
         ({"transit_s": -5.0}, r"transit_s = -5.0: must be >= 0"),
-        ({"transit_s": [0.0, 1.0, 2.0]}, r"one time for all cells or one per cell \(2\), got 3"),
+        ({"transit_s": [0.0, 1.0, 2.0]}, r"one per cell, shape \(2,\), got shape \(3,\)"),
         ({"transit_s": [0.0, -1.0]}, "every cell's time must be finite and >= 0"),
         (
             {"transit_s": [0.0, 1.0], "detection": "exponential"},

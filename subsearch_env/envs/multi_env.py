@@ -323,7 +323,11 @@ class MultiSearchEnv(Rendered, ParallelEnv):
                     f"action of {agent}: must be two numbers (north, east velocity in cruise "
                     f"speeds), got {action!r}"
                 )
-        raise ValueError(f"actions: must be one per live agent, all alike, got {values!r}")
+        kinds = sorted({np.asarray(action).dtype.name for action in values})
+        raise ValueError(
+            f"actions: of types {kinds}, which make no {'integer' if self._discrete else 'numeric'}"
+            " array together: give every agent's action the same type"
+        )
 
     def _infos(self, agents: list[str]) -> dict[str, dict[str, Any]]:
         engine = self.engine

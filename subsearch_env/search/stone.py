@@ -28,10 +28,13 @@ a particle belief, rasterise it first (:func:`~.belief.rasterise`).
 Reachability (``definite``): ``transit_s`` may give each cell its own earliest look, the time
 the searcher can first reach it (launch, then the straight run from the host ship). Effort
 then falls, at every instant, on the best pass of the cells reachable by then. That myopic
-plan maximises POS at every t at once: in any plan, a better pass made later can swap with a
-worse one made sooner and stay feasible, since a cell once reachable stays so. No path looks
-at a cell before reaching it, so the bound still holds, and it is tighter than one transit for
-all cells.
+plan maximises POS at every t at once. Take any plan up to t that differs: at the first moment
+it makes a worse pass than the myopic one, the better pass is within reach. If the plan makes
+that pass later, the two swap and both stay feasible: the better one was within reach sooner,
+and a cell once within reach stays so. If it never makes it before t, putting it in place of
+the worse one only gains. Any path's looks are such a plan: it ignores the path's continuity
+and lets a whole cell take effort once its nearest point is within reach. So the bound still
+holds, and it is tighter than one transit for all cells.
 
 The mean time to find is bounded below by E[T] >= int_0^T (1 - POS*(t)) dt over the mission
 clock up to the horizon T = max(times_s): transit (POS* = 0) plus the search's share. Dropping
@@ -102,9 +105,10 @@ def stone_bound(
         raise ValueError(
             "transit_s: one time per cell applies to detection='definite' only; give one time"
         )
-    elif release_s.size != p.size:
+    elif release_s.shape != np.shape(probabilities):
         raise ValueError(
-            f"transit_s: one time for all cells or one per cell ({p.size}), got {release_s.size}"
+            f"transit_s: one time for all cells or one per cell, shape "
+            f"{np.shape(probabilities)}, got shape {release_s.shape}"
         )
     elif not np.isfinite(release_s).all() or (release_s < 0.0).any():
         raise ValueError("transit_s: every cell's time must be finite and >= 0")
@@ -215,14 +219,17 @@ def _reachable(
             t = min(next_release, horizon_s)  # nothing within reach yet: POS waits
         else:
             neg_gain, j, n, left = heapq.heappop(offer)
-            end = min(t + left / cells_per_s, next_release, horizon_s)
-            swept = (end - t) * cells_per_s
+            finish = t + left / cells_per_s
+            end = min(finish, next_release, horizon_s)
+            if end < finish:  # cut short by a cell coming within reach, or by the horizon
+                swept = (end - t) * cells_per_s
+                heapq.heappush(offer, (neg_gain, j, n, max(left - swept, 0.0)))
+            else:
+                swept = left
+                if n + 1 < passes:
+                    heapq.heappush(offer, (neg_gain * miss, j, n + 1, 1.0))
             pos -= neg_gain * swept
             t = end
-            if left - swept > 1e-12:  # cut short by a cell coming within reach, or the horizon
-                heapq.heappush(offer, (neg_gain, j, n, left - swept))
-            elif n + 1 < passes:
-                heapq.heappush(offer, (neg_gain * miss, j, n + 1, 1.0))
         knots_t.append(t)
         knots_pos.append(pos)
     knots_t.append(horizon_s)
@@ -234,5 +241,5 @@ def _reachable(
         times_s=times,
         pos=np.interp(times, curve_t, curve_pos),
         mean_time_lower_bound_s=missed,
-        transit_s=float(min(release_s.min(), horizon_s)),
+        transit_s=float(release_s.min()),
     )
