@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import multiprocessing
 import pickle
 import warnings
 
@@ -98,9 +97,6 @@ def test_vector_env_equals_single_envs() -> None:
             assert (vterm[i], vtrunc[i]) == (terminated, truncated)
 
 
-@pytest.mark.skipif(
-    "fork" not in multiprocessing.get_all_start_methods(), reason="no fork on this platform"
-)
 def test_forked_workers_of_an_async_vector_env_run_after_a_parallel_parent() -> None:
     # numba's OpenMP layer kills a forked child that runs a parallel kernel once its parent
     # has (Gymnasium's AsyncVectorEnv forks on Linux): a single env's kernels are serial.
