@@ -30,7 +30,6 @@ from .types import EnvConfig
 __all__ = ["DEFAULT_FLEET", "MultiSearchEnv", "env_config", "make_engine"]
 
 DEFAULT_FLEET = ("rov", "auv", "sonar")  # the paper's three selected devices (§7.3, Table 2)
-_HOLD = 8  # the discrete action that holds position
 _LEAVES_AT = 5  # AGENT_COLUMNS index of leaves_at_s
 
 
@@ -175,14 +174,13 @@ class MultiSearchEnv(Rendered, ParallelEnv):
             a: copy.deepcopy(engine.single_action_space) for a in self.possible_agents
         }
         self._discrete = self.config.action_type == "discrete"
-        # the engine's action layout, (1, A) or (1, A, 2); a spent device's entry is ignored
+        # the engine's action layout, (1, A) or (1, A, 2), written whole by every step
         n = engine.n_agents
-        self._actions = np.full((1, n), _HOLD) if self._discrete else np.zeros((1, n, 2))
+        self._actions = np.zeros((1, n), np.int64) if self._discrete else np.zeros((1, n, 2))
         # A spent device's slot in the team's array, so that it fills the layout in one go:
         # bool, the type every other promotes over, so the array keeps the live actions' type
         # (a team of bool actions is refused). The kernel skips the slot.
         self._idle_action = np.False_ if self._discrete else np.zeros(2, dtype=bool)
-        self._alive: set[str] = set()
         self._all = np.ones(1, dtype=bool)
         self._np_random: np.random.Generator | None = None
         self._next_leave_s = 0.0
@@ -208,9 +206,7 @@ class MultiSearchEnv(Rendered, ParallelEnv):
             self._np_random, _ = seeding.np_random(seed)
         obs = self.engine.reset(self._all, self.np_random)[0]
         self.agents = self.possible_agents.copy()
-        self._alive = set(self.agents)
         self._next_leave_s = min(self._leaves_at_s)  # the first device to be spent leaves then
-        self._actions[:] = _HOLD if self._discrete else 0.0
         self._tracks = [self.engine.state.device[0, :, :2].copy()]
         return {a: obs[i] for i, a in enumerate(self.agents)}, self._infos(self.agents)
 
@@ -255,7 +251,6 @@ class MultiSearchEnv(Rendered, ParallelEnv):
         else:
             truncations = {a: elapsed_s >= leaves_at_s[index[a]] for a in acting}
             self.agents = [a for a in acting if not truncations[a]]
-            self._alive = set(self.agents)
             self._next_leave_s = min((leaves_at_s[index[a]] for a in self.agents), default=0.0)
         return observations, rewards, terminations, truncations, self._infos(acting)
 
@@ -266,7 +261,7 @@ class MultiSearchEnv(Rendered, ParallelEnv):
             if len(acting) == self.engine.n_agents:  # ``agents`` keeps the fleet's order
                 values = [actions[a] for a in acting]
             else:  # the fleet's layout whole: one assignment, no scatter into it
-                alive, idle = self._alive, self._idle_action
+                alive, idle = set(acting), self._idle_action
                 values = [actions[a] if a in alive else idle for a in self.possible_agents]
         except (KeyError, TypeError):
             values = None

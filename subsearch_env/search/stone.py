@@ -149,13 +149,17 @@ def stone_bound(
     )
 
 
+def _useful_passes(miss: float) -> int:
+    """Passes over a cell until what is left to find there falls below ``_PASS_TOLERANCE``."""
+    return math.ceil(math.log(_PASS_TOLERANCE) / math.log(miss)) if miss > 0.0 else 1
+
+
 def _definite(
     p: NDArray, pass_probability: float, coverage: NDArray, horizon: float
 ) -> tuple[NDArray, float]:
     """Greedy passes: POS*(c) piecewise linear in coverage c; also int_0^horizon (1 - POS*) dc."""
     miss = 1.0 - pass_probability
-    useful = math.ceil(math.log(_PASS_TOLERANCE) / math.log(miss)) if miss > 0.0 else 1
-    passes = max(1, min(useful, math.ceil(horizon) + 1))
+    passes = max(1, min(_useful_passes(miss), math.ceil(horizon) + 1))
     # gain of pass n over cell j, per cell area: p_j p_d (1 - p_d)^n
     gains = np.outer(p, pass_probability * miss ** np.arange(passes)).ravel()
     curve = np.concatenate(([0.0], np.cumsum(np.sort(gains)[::-1])))
@@ -201,7 +205,7 @@ def _reachable(
     docstring). A pass gains at a constant rate, so POS is piecewise linear in time between
     the knots where the pass under way ends or a cell comes within reach."""
     miss = 1.0 - pass_probability
-    passes = math.ceil(math.log(_PASS_TOLERANCE) / math.log(miss)) if miss > 0.0 else 1
+    passes = _useful_passes(miss)
     order = np.argsort(release_s, kind="stable")
     horizon_s = float(times[-1])
     offer: list[tuple[float, int, int, float]] = []  # (-gain per cell area, cell, pass, left)
