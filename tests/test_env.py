@@ -281,3 +281,44 @@ def test_randomised_scenario_draws_a_variant_per_episode() -> None:
         ionian.replace(randomisation=RandomisationConfig(current_speed_mps=Uniform(low=-1, high=1)))
     with pytest.raises(ConfigError, match="low must be <= high"):
         Uniform(low=2.0, high=1.0)
+
+
+@pytest.mark.parametrize("belief", ["particles", "grid"])
+def test_each_observation_equals_a_full_fill_of_the_state_the_step_leaves(belief) -> None:
+    # The step keeps the coarse map of a belief it did not change rather than writing it again.
+    from subsearch_env.envs.core import observe_one
+
+    env = SubSearchEnv(belief={"kind": belief}, **FAST)
+    engine = env.unwrapped.engine
+    rng = np.random.default_rng(1)
+    fill = np.zeros_like(engine._obs)
+    for episode in range(2):
+        env.reset(seed=episode)
+        for k in range(80):
+            if k == 40:  # from transit, where the belief stays as it is, to searching
+                engine.state.device[0, 0, :2] = engine.cloud_xy[0]
+            obs, _, terminated, truncated, _ = env.step(rng.uniform(-1, 1, 2))
+            s = engine.state
+            observe_one(s.device, s.clock, engine.raster, engine.coarse, engine.agent,
+                        engine.params, fill)  # fmt: skip
+            np.testing.assert_array_equal(obs, fill[0, 0])
+            if terminated or truncated:
+                break
+    assert engine.belief.mass[0] < 1.0  # some steps did change the belief
+
+
+def test_the_step_buffer_table_refuses_arrays_the_step_cannot_view() -> None:
+    from subsearch_env.envs.core import buffer_table
+
+    buffers = list(SubSearchEnv(**FAST).engine._buffers)
+    buffer_table(buffers)
+    with pytest.raises(ValueError, match="24 arrays, the step takes 25"):
+        buffer_table(buffers[:-1])
+    wrong_type = buffers.copy()
+    wrong_type[1] = wrong_type[1].astype(np.float32)
+    with pytest.raises(ValueError, match="buffer device: must be a C-contiguous 3-d float64"):
+        buffer_table(wrong_type)
+    strided = buffers.copy()
+    strided[3] = np.zeros((1, 10))[:, ::2]
+    with pytest.raises(ValueError, match="buffer clock: must be a C-contiguous 2-d float64"):
+        buffer_table(strided)

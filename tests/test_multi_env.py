@@ -390,3 +390,24 @@ def test_fleet_baselines_split_the_pattern() -> None:
         assert hi < lo  # side by side, not overlapping
     with pytest.raises(ConfigError, match="unknown fleet baseline"):
         make_team("spiral", env)
+
+
+def test_each_fleet_observation_equals_a_full_fill_of_the_state_the_step_leaves() -> None:
+    from subsearch_env.envs.core import observe_one
+
+    env = multi_search_v0.parallel_env(devices=("rov", "auv"), cloud_particles=2000)
+    engine = env.engine
+    rng = np.random.default_rng(2)
+    fill = np.zeros_like(engine._obs)
+    env.reset(seed=0)
+    engine.state.device[0, 1, :2] = engine.cloud_xy[0]  # the AUV searches, the ROV transits
+    for _ in range(60):
+        obs, *_ = env.step({a: rng.uniform(-1, 1, 2) for a in env.agents})
+        s = engine.state
+        observe_one(s.device, s.clock, engine.raster, engine.coarse, engine.agent,
+                    engine.params, fill)  # fmt: skip
+        for agent, row in obs.items():
+            np.testing.assert_array_equal(row, fill[0, env.possible_agents.index(agent)])
+        if not env.agents:
+            break
+    assert engine.belief.mass[0] < 1.0

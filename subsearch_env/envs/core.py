@@ -14,9 +14,13 @@ from __future__ import annotations
 
 import math
 import types
+from collections.abc import Sequence
 
 import numba
 import numpy as np
+from numba import types as nb_types
+from numba.core import cgutils
+from numba.extending import intrinsic
 
 from ..search.belief import _MAX_POD, _update_grid, _update_particles, cell_mass
 from ..search.sensors import SensorKernel, point_pod
@@ -26,10 +30,14 @@ __all__ = [
     "AGENT_COLUMNS",
     "N_FEATURES",
     "POSITION_CLIP",
+    "STEP_BUFFERS",
+    "buffer_table",
     "discrete_actions",
     "fill_coarse",
     "observe",
     "observe_one",
+    "run_batch",
+    "run_one",
     "step_batch",
     "step_one",
 ]
@@ -140,12 +148,12 @@ def step_batch(
     block_x: np.ndarray,  # (C + 1,) first fine row of each coarse block
     block_y: np.ndarray,  # (C + 1,)
     agent: np.ndarray,  # (A, 10) per-device constants, AGENT_COLUMNS
-    p: KernelParams,
     obs: np.ndarray,  # (E, A, D) float32 out
     reward: np.ndarray,  # (E,) out: the team's
     reward_parts: np.ndarray,  # (E, 3) out: time, cost, shaping
     terminated: np.ndarray,  # (E,) out: every target found
     truncated: np.ndarray,  # (E,) out: out of time (life support, or every device spent)
+    p: KernelParams,
 ) -> bool:
     """One decision interval of every episode, in place; False (nothing done) if an action is
     not finite. Finite actions are clipped to [-1, 1]."""
@@ -261,13 +269,14 @@ def step_batch(
             i0, i1, j0, j1 = 0, n_x - 1, 0, n_y - 1
         i0, i1 = max(i0, 0), min(i1, n_x - 1)
         j0, j1 = max(j0, 0), min(j1, n_y - 1)
-        if i0 <= i1 and j0 <= j1:
+        belief_changed = i0 <= i1 and j0 <= j1
+        if belief_changed:
             if p.particles and rescaled:  # else the updates kept the raster up to date
                 _raster_particles(
                     particle_weights, index_start, p.index_split, raster, e, i0, i1, j0, j1
                 )
             fill_coarse(raster, block_x, block_y, e, i0, i1, j0, j1, coarse)
-        _observe_episode(e, device, clock, raster, coarse, agent, p, obs)
+        _observe_episode(e, device, clock, raster, coarse, agent, p, obs, belief_changed)
     return True
 
 
@@ -282,13 +291,15 @@ def _serial_twin(kernel: numba.core.registry.CPUDispatcher, name: str):  # noqa:
 
 step_one = _serial_twin(step_batch, "step_one")
 
-
 @numba.njit(cache=True)
 def _observe_episode(
     e: int, device: np.ndarray, clock: np.ndarray, raster: np.ndarray, coarse: np.ndarray,
-    agent: np.ndarray, p: KernelParams, obs: np.ndarray,
+    agent: np.ndarray, p: KernelParams, obs: np.ndarray, map_changed: bool,
 ) -> None:  # fmt: skip
-    """Fill obs[e] (A, D): per device its features, the coarse map, its window, teammates."""
+    """Fill obs[e] (A, D): per device its features, the coarse map, its window, teammates.
+
+    ``map_changed`` False: the belief is as at the last fill, whose coarse maps obs[e] holds.
+    """
     n_x, n_y = raster.shape[1], raster.shape[2]
     n_c, w = p.coarse_cells, p.window_cells
     n_agents = device.shape[1]
@@ -311,13 +322,15 @@ def _observe_episode(
         obs[e, a, 4] = device[e, a, 3] / agent[a, _SPEED]
         obs[e, a, 5] = max(0.0, 1.0 - clock[e, _ELAPSED] / min(p.horizon_s, agent[a, _LEAVES]))
         obs[e, a, 6] = clock[e, _POS]
-        if a == 0:  # the coarse map is the team's: computed once, copied to the others
+        # the coarse map is the team's: computed once, copied to the others; kept as it was
+        # while the belief is (most steps in transit)
+        if map_changed and a == 0:
             k = map_start
             for bx in range(n_c):
                 for by in range(n_c):
                     obs[e, 0, k] = coarse[e, bx, by] * scale
                     k += 1
-        else:
+        elif map_changed:
             obs[e, a, map_start:window_start] = obs[e, 0, map_start:window_start]
         # the window's cells on the grid, rows [r0, r1) and columns [c0, c1); zeros off it
         ci = int(math.floor((x - p.grid_x0_m) / p.cell_m)) - w // 2
@@ -353,7 +366,98 @@ def observe(
     times the cells per block over the largest block's mass, clipped at 1.
     """
     for e in numba.prange(device.shape[0]):
-        _observe_episode(e, device, clock, raster, coarse, agent, p, obs)
+        _observe_episode(e, device, clock, raster, coarse, agent, p, obs, True)
 
 
 observe_one = _serial_twin(observe, "observe_one")
+
+
+# ``step_batch``'s arrays in its argument order, (name, dtype, ndim) each. Python hands the
+# step a table of their addresses and shapes rather than the arrays: unboxing 25 arrays costs
+# ~0.9 µs a call, most of a single env's compiled step; a view of an address costs nothing.
+STEP_BUFFERS = (
+    ("actions", np.float64, 3), ("device", np.float64, 3), ("on_station", np.bool_, 2),
+    ("clock", np.float64, 2), ("targets", np.float64, 3), ("found", np.bool_, 2),
+    ("found_at_s", np.float64, 2), ("key", np.uint64, 1), ("steps", np.int64, 1),
+    ("done", np.bool_, 1), ("grid_weights", np.float64, 3), ("particle_weights", np.float64, 2),
+    ("mass", np.float64, 1), ("points", np.float64, 2), ("index_start", np.int64, 1),
+    ("raster", np.float64, 3), ("coarse", np.float64, 3), ("block_x", np.int64, 1),
+    ("block_y", np.int64, 1), ("agent", np.float64, 2), ("obs", np.float32, 3),
+    ("reward", np.float64, 1), ("reward_parts", np.float64, 2), ("terminated", np.bool_, 1),
+    ("truncated", np.bool_, 1),
+)  # fmt: skip
+
+
+def buffer_table(buffers: Sequence[np.ndarray]) -> np.ndarray:
+    """The (25, 4) int64 table of ``buffers``' addresses and shapes (padded with 1s) that
+    :func:`run_batch` and :func:`run_one` step on.
+
+    The table does not keep the arrays alive: its owner must hold them as long as it steps.
+    Each must be C-contiguous, of its STEP_BUFFERS dtype and dimensions, which the views assume.
+    """
+    if len(buffers) != len(STEP_BUFFERS):
+        raise ValueError(f"buffers: {len(buffers)} arrays, the step takes {len(STEP_BUFFERS)}")
+    table = np.ones((len(STEP_BUFFERS), 4), dtype=np.int64)
+    for row, array, (name, dtype, ndim) in zip(table, buffers, STEP_BUFFERS):
+        if not (
+            isinstance(array, np.ndarray)
+            and array.dtype == dtype
+            and array.ndim == ndim
+            and array.flags.c_contiguous
+        ):
+            raise ValueError(f"buffer {name}: must be a C-contiguous {ndim}-d {dtype.__name__}")
+        row[0] = array.ctypes.data
+        row[1 : 1 + ndim] = array.shape
+    return table
+
+
+@intrinsic
+def _pointer(typingctx, address):  # noqa: ANN001, ANN202 - numba's intrinsic protocol
+    """The integer ``address`` as a void pointer, for ``numba.carray``."""
+
+    def codegen(context, builder, signature, args):  # noqa: ANN001, ANN202
+        return builder.inttoptr(args[0], cgutils.voidptr_t)
+
+    return nb_types.voidptr(address), codegen
+
+
+@numba.njit(cache=True, inline="always")
+def _view1(table: np.ndarray, k: int, dtype):  # noqa: ANN001, ANN202
+    return numba.carray(_pointer(table[k, 0]), (table[k, 1],), dtype)
+
+
+@numba.njit(cache=True, inline="always")
+def _view2(table: np.ndarray, k: int, dtype):  # noqa: ANN001, ANN202
+    return numba.carray(_pointer(table[k, 0]), (table[k, 1], table[k, 2]), dtype)
+
+
+@numba.njit(cache=True, inline="always")
+def _view3(table: np.ndarray, k: int, dtype):  # noqa: ANN001, ANN202
+    return numba.carray(_pointer(table[k, 0]), (table[k, 1], table[k, 2], table[k, 3]), dtype)
+
+
+@numba.njit(cache=True, inline="always")
+def _step_buffers(table: np.ndarray):  # noqa: ANN202 - the STEP_BUFFERS, as views
+    f8, b1, i8 = np.float64, np.bool_, np.int64
+    return (
+        _view3(table, 0, f8), _view3(table, 1, f8), _view2(table, 2, b1), _view2(table, 3, f8),
+        _view3(table, 4, f8), _view2(table, 5, b1), _view2(table, 6, f8),
+        _view1(table, 7, np.uint64), _view1(table, 8, i8), _view1(table, 9, b1),
+        _view3(table, 10, f8), _view2(table, 11, f8), _view1(table, 12, f8),
+        _view2(table, 13, f8), _view1(table, 14, i8), _view3(table, 15, f8),
+        _view3(table, 16, f8), _view1(table, 17, i8), _view1(table, 18, i8),
+        _view2(table, 19, f8), _view3(table, 20, np.float32), _view1(table, 21, f8),
+        _view2(table, 22, f8), _view1(table, 23, b1), _view1(table, 24, b1),
+    )  # fmt: skip
+
+
+@numba.njit(cache=True)
+def run_batch(table: np.ndarray, p: KernelParams) -> bool:
+    """:func:`step_batch` on the arrays of ``table`` (:func:`buffer_table`)."""
+    return step_batch(*_step_buffers(table), p)
+
+
+@numba.njit(cache=True)
+def run_one(table: np.ndarray, p: KernelParams) -> bool:
+    """:func:`step_one` on the arrays of ``table``: one episode, no threads."""
+    return step_one(*_step_buffers(table), p)

@@ -28,12 +28,13 @@ from .core import (
     AGENT_COLUMNS,
     N_FEATURES,
     POSITION_CLIP,
+    buffer_table,
     discrete_actions,
     fill_coarse,
     observe,
     observe_one,
-    step_batch,
-    step_one,
+    run_batch,
+    run_one,
 )
 from .generator import scenario_bank, scenario_variants
 from .types import EnvConfig, EnvState, KernelParams
@@ -206,25 +207,25 @@ class SearchEngine:
         # One episode runs serially: a parallel region would leave a worker spinning on the
         # other core for milliseconds after each call, and numba's OpenMP layer kills a forked
         # worker process (an AsyncVectorEnv's) that runs one after its parent has.
-        self._kernel, self._observe = (step_one, observe_one) if e == 1 else (step_batch, observe)
+        self._kernel, self._observe = (run_one, observe_one) if e == 1 else (run_batch, observe)
         st = self.state
-        # Every buffer the kernel edits lives as long as the engine: bound once, since a step
-        # of a single env costs about as much as gathering 25 attributes.
-        self._kernel_args = (
-            st.device, st.on_station, st.clock, st.targets, st.found, st.found_at_s, st.key,
-            st.steps, st.done, self.grid_weights, self.particle_weights, self.belief.mass,
-            self.points, self.index_start, self.raster, self.coarse, self.block_x, self.block_y,
-            self.agent, self.params, self._obs, self._reward, self.reward_parts,
+        # Every buffer the step edits lives as long as the engine, edited in place: the step
+        # reaches them through a table of their addresses, which this tuple keeps valid.
+        self._buffers = (
+            self._commands, st.device, st.on_station, st.clock, st.targets, st.found,
+            st.found_at_s, st.key, st.steps, st.done, self.grid_weights, self.particle_weights,
+            self.belief.mass, self.points, self.index_start, self.raster, self.coarse,
+            self.block_x, self.block_y, self.agent, self._obs, self._reward, self.reward_parts,
             self._terminated, self._truncated,
         )  # fmt: skip
+        self._table = buffer_table(self._buffers)
         self._step = self._dispatch_once
 
     def _dispatch_once(self, *args: Any) -> bool:
         """The first step, through numba's dispatcher; then its compiled code directly.
 
-        The kernel's argument types never change (the buffers above, and ``commands`` always
-        C-contiguous float64), so the dispatcher's type resolution, ~2 µs of a ~10 µs single
-        step, need only happen once.
+        The step's argument types never change (the table and the params), so the
+        dispatcher's type resolution need only happen once.
         """
         ok = self._kernel(*args)
         key = tuple(numba.typeof(a) for a in args)
@@ -232,11 +233,12 @@ class SearchEngine:
         return ok
 
     def __getstate__(self) -> dict[str, Any]:
-        # compiled code does not pickle; a restored engine dispatches its first step again
-        return {**self.__dict__, "_step": None}
+        # compiled code does not pickle, nor do addresses: both are made again on restore
+        return {**self.__dict__, "_step": None, "_table": None}
 
     def __setstate__(self, state: dict[str, Any]) -> None:
         self.__dict__.update(state)
+        self._table = buffer_table(self._buffers)
         self._step = self._dispatch_once
 
     def reset(
@@ -283,7 +285,8 @@ class SearchEngine:
         return self._obs.copy()
 
     def commands(self, actions: np.ndarray) -> np.ndarray:
-        """Actions, (E, A, 2) or (E, A) discrete, as velocity commands (E, A, 2) of float64.
+        """Actions, (E, A, 2) or (E, A) discrete, as velocity commands (E, A, 2) of float64, in
+        :attr:`command_buffer`.
 
         Shapes and discrete values are checked here; finiteness and clipping of continuous
         actions happen in the kernel, which refuses the step if any value is not finite.
@@ -297,23 +300,29 @@ class SearchEngine:
                 raise ValueError(
                     f"action: must be in [0, 8] (8 headings, then hold), got {actions}"
                 )
-            return self.discrete_table[actions]
+            return np.take(self.discrete_table, actions, axis=0, out=self._commands)
         if actions.shape != (*shape, 2):
             raise ValueError(f"action: must have shape {(*shape, 2)}, got {actions.shape}")
-        if actions.dtype != np.float64 or not actions.flags.c_contiguous:
-            self._commands[:] = actions
-            return self._commands
-        return actions
+        self._commands[...] = actions
+        return self._commands
 
     def advance(self, actions: np.ndarray) -> None:
         """Step every episode in place; results stay in the engine's buffers."""
         self.run(self.commands(actions))
 
     def run(self, commands: np.ndarray) -> None:
-        """Step every episode on velocity commands (E, A, 2), C-contiguous float64 as
-        :meth:`commands` gives them (their shape is not checked again)."""
-        if not self._step(commands, *self._kernel_args):
-            raise ValueError(f"action: must be finite, got {commands.tolist()}")
+        """Step every episode on velocity commands (E, A, 2), as :meth:`commands` gives them
+        (their shape is not checked again); writing them into :attr:`command_buffer` first
+        spares a copy."""
+        if commands is not self._commands:
+            self._commands[...] = commands
+        if not self._step(self._table, self.params):
+            raise ValueError(f"action: must be finite, got {self._commands.tolist()}")
+
+    @property
+    def command_buffer(self) -> np.ndarray:
+        """The (E, A, 2) float64 array the step reads its velocity commands from."""
+        return self._commands
 
     def step(self, actions: np.ndarray) -> StepResult:
         self.advance(actions)

@@ -174,14 +174,22 @@ class MultiSearchEnv(Rendered, ParallelEnv):
             a: copy.deepcopy(engine.single_action_space) for a in self.possible_agents
         }
         self._discrete = self.config.action_type == "discrete"
-        # the engine's action layout, (1, A) or (1, A, 2), written whole by every step
+        # the engine's action layout, (1, A) or (1, A, 2), written whole by every step;
+        # continuous actions go straight into the commands the step reads
         n = engine.n_agents
-        self._actions = np.zeros((1, n), np.int64) if self._discrete else np.zeros((1, n, 2))
+        self._actions = np.zeros((1, n), np.int64) if self._discrete else engine.command_buffer
         # A spent device's slot in the team's array, so that it fills the layout in one go:
         # bool, the type every other promotes over, so the array keeps the live actions' type
         # (a team of bool actions is refused). The kernel skips the slot.
         self._idle_action = np.False_ if self._discrete else np.zeros(2, dtype=bool)
+        self._team_shape = self._actions.shape[1:]
+        self._action_kinds = "iu" if self._discrete else "fiu"  # numpy dtype kinds accepted
         self._all = np.ones(1, dtype=bool)
+        # episode 0's rows of the engine's buffers, which live as long as it: views made once
+        st = engine.state
+        self._obs_row, self._parts_row = engine._obs[0], engine.reward_parts[0]
+        self._clock_row = st.clock[0]
+        self._found_row, self._found_at_row = st.found[0], st.found_at_s[0]
         self._np_random: np.random.Generator | None = None
         self._next_leave_s = 0.0
         self._tracks: list[np.ndarray] = []
@@ -208,7 +216,8 @@ class MultiSearchEnv(Rendered, ParallelEnv):
         self.agents = self.possible_agents.copy()
         self._next_leave_s = min(self._leaves_at_s)  # the first device to be spent leaves then
         self._tracks = [self.engine.state.device[0, :, :2].copy()]
-        return {a: obs[i] for i, a in enumerate(self.agents)}, self._infos(self.agents)
+        infos = self._infos(self.agents, self._clock_row.tolist())
+        return {a: obs[i] for i, a in enumerate(self.agents)}, infos
 
     def step(
         self, actions: Mapping[str, Any]
@@ -228,11 +237,12 @@ class MultiSearchEnv(Rendered, ParallelEnv):
         engine.run(self._commands_of(actions, acting))
         if self.render_mode is not None:
             self._tracks.append(engine.state.device[0, :, :2].copy())
-        rows = engine._obs[0].copy()
+        rows = self._obs_row.copy()
         reward = engine._reward.item(0)
         terminated = engine._terminated.item(0)
         truncated = engine._truncated.item(0)
-        elapsed_s = engine.state.clock.item(0)
+        clock = self._clock_row.tolist()
+        elapsed_s = clock[0]
         index, leaves_at_s = self._index, self._leaves_at_s
         if len(acting) == len(rows):
             observations = dict(zip(acting, rows))
@@ -252,13 +262,13 @@ class MultiSearchEnv(Rendered, ParallelEnv):
             truncations = {a: elapsed_s >= leaves_at_s[index[a]] for a in acting}
             self.agents = [a for a in acting if not truncations[a]]
             self._next_leave_s = min((leaves_at_s[index[a]] for a in self.agents), default=0.0)
-        return observations, rewards, terminations, truncations, self._infos(acting)
+        return observations, rewards, terminations, truncations, self._infos(acting, clock)
 
     def _commands_of(self, actions: Mapping[str, Any], acting: list[str]) -> np.ndarray:
         """The engine's velocity commands (1, A, 2) for ``actions``: one per live agent, nothing
         else. The kernel skips a spent device's entry."""
         try:
-            if len(acting) == self.engine.n_agents:  # ``agents`` keeps the fleet's order
+            if len(acting) == len(self.possible_agents):  # ``agents`` keeps the fleet's order
                 values = [actions[a] for a in acting]
             else:  # the fleet's layout whole: one assignment, no scatter into it
                 alive, idle = set(acting), self._idle_action
@@ -275,8 +285,8 @@ class MultiSearchEnv(Rendered, ParallelEnv):
             stacked = None
         if (
             stacked is None
-            or stacked.shape != self._actions.shape[1:]
-            or stacked.dtype.kind not in ("iu" if self._discrete else "fiu")
+            or stacked.shape != self._team_shape
+            or stacked.dtype.kind not in self._action_kinds
         ):
             self._refuse_actions([actions[a] for a in acting], acting)
         self._actions[...] = stacked
@@ -324,13 +334,12 @@ class MultiSearchEnv(Rendered, ParallelEnv):
             " array together: give every agent's action the same type"
         )
 
-    def _infos(self, agents: list[str]) -> dict[str, dict[str, Any]]:
-        engine = self.engine
-        s = engine.state
-        elapsed_s, pos, cost_usd, swept_m2, _ = s.clock[0].tolist()
-        time_h, cost, shaping = engine.reward_parts[0].tolist()
+    def _infos(self, agents: list[str], clock: list[float]) -> dict[str, dict[str, Any]]:
+        """Per agent the team's figures; ``clock``: episode 0's clock row as a list."""
+        elapsed_s, pos, cost_usd, swept_m2, _ = clock
+        time_h, cost, shaping = self._parts_row.tolist()
         # Python lists: K is small, and numpy's reductions cost more than they save here.
-        found = s.found[0].tolist()
+        found = self._found_row.tolist()
         team = {
             "elapsed_s": elapsed_s,
             "found": all(found),
@@ -341,12 +350,12 @@ class MultiSearchEnv(Rendered, ParallelEnv):
             "reward_time": time_h,
             "reward_cost": cost,
             "reward_shaping": shaping,
-            "found_at_s": tuple(s.found_at_s[0].tolist()),  # inf until found
+            "found_at_s": tuple(self._found_at_row.tolist()),  # inf until found
         }
-        infos = {}
+        infos, names = {}, self._device_names
         for agent in agents:
             infos[agent] = info = team.copy()
-            info["device"] = self._device_names[agent]
+            info["device"] = names[agent]
         return infos
 
     def _tracks_m(self) -> list[np.ndarray]:
