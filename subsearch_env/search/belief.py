@@ -554,9 +554,6 @@ def _update_particles(
                 hi = index_start[first + min(j1 - cj * split, split - 1) + 1]
                 run_found = 0.0
                 for n in range(lo, hi):
-                    w = weights[k, n]
-                    if w == 0.0:
-                        continue
                     pod = point_pod(
                         points[n, 0],
                         points[n, 1],
@@ -568,7 +565,8 @@ def _update_particles(
                         sensor,
                         first_step[k],
                     )
-                    if pod > 0.0:
+                    if pod > 0.0:  # geometry first: a weight is read only when looked at
+                        w = weights[k, n]
                         pod = min(pod, _MAX_POD)
                         run_found += w * pod
                         weights[k, n] = w * (1.0 - pod)
