@@ -7,7 +7,10 @@ device's leg: the Bayesian update of its episode's shared belief for the leg's s
 the detection test of every target not yet found, with the same sensor model
 (``search.sensors``). Then the clock, cost and the team's reward, and each device's
 observation. SubSearch-v0 is E = 1, A = 1; its vector env E = N, A = 1; the PettingZoo env
-A = number of devices. Episodes run in parallel threads; nothing here exists twice.
+A = number of devices. Episodes run in parallel threads; nothing here exists twice. Python
+calls it through ``run_batch`` (``run_one`` for one episode, without threads), which view its
+arrays from a table of their addresses (:func:`buffer_table`): a call then unboxes two
+arguments, not 26.
 """
 
 from __future__ import annotations
