@@ -322,3 +322,19 @@ def test_the_step_buffer_table_refuses_arrays_the_step_cannot_view() -> None:
     strided[3] = np.zeros((1, 10))[:, ::2]
     with pytest.raises(ValueError, match="buffer clock: must be a C-contiguous 2-d float64"):
         buffer_table(strided)
+
+
+def test_the_step_views_each_buffer_as_the_array_the_engine_holds() -> None:
+    # run_batch and run_one see the engine's arrays through _step_buffers, written out by
+    # hand: each view must have its STEP_BUFFERS type and the array's own shape and memory.
+    import numba
+
+    from subsearch_env.envs.core import STEP_BUFFERS, _step_buffers
+
+    views = numba.njit(lambda table: _step_buffers(table))
+    engine = SubSearchVecEnvSB3(2, **FAST).engine
+    for view, array, (name, dtype, ndim) in zip(
+        views(engine._table), engine._buffers, STEP_BUFFERS, strict=True
+    ):
+        assert (view.dtype, view.ndim, view.shape) == (dtype, ndim, array.shape), name
+        assert view.ctypes.data == array.ctypes.data, name

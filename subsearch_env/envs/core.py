@@ -294,6 +294,7 @@ def _serial_twin(kernel: numba.core.registry.CPUDispatcher, name: str):  # noqa:
 
 step_one = _serial_twin(step_batch, "step_one")
 
+
 @numba.njit(cache=True)
 def _observe_episode(
     e: int, device: np.ndarray, clock: np.ndarray, raster: np.ndarray, coarse: np.ndarray,
