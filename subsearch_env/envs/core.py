@@ -377,8 +377,8 @@ observe_one = _serial_twin(observe, "observe_one")
 
 
 # ``step_batch``'s arrays in its argument order, (name, dtype, ndim) each. Python hands the
-# step a table of their addresses and shapes rather than the arrays: unboxing 25 arrays costs
-# ~0.9 µs a call, most of a single env's compiled step; a view of an address costs nothing.
+# step a table of their addresses and shapes rather than the arrays: on an empty kernel, the
+# 25 arrays and the params cost 1,136 ns a call to unbox, the table and the params 238 ns.
 STEP_BUFFERS = (
     ("actions", np.float64, 3), ("device", np.float64, 3), ("on_station", np.bool_, 2),
     ("clock", np.float64, 2), ("targets", np.float64, 3), ("found", np.bool_, 2),
