@@ -177,6 +177,31 @@ def test_the_particle_index_changes_which_particles_are_visited_not_the_update(c
         np.testing.assert_allclose(rasterise(b), rasterise(beliefs[0]), rtol=1e-9, atol=1e-15)
 
 
+@pytest.mark.parametrize("split", [1, 4, 7])
+def test_the_particle_update_visits_every_particle_a_step_newly_covers(cloud, split):
+    # A definite-range step after the first visits only index rows cut to its crescent; the
+    # weights must be those of the look taken at every particle, to the bit.
+    rng = np.random.default_rng(6)
+    belief = belief_prior(cloud, BeliefConfig(kind="particles", index_split=split), 4)
+    weights = belief.weights.copy()
+    here = rng.normal([1000.0, -500.0], 150.0, size=(4, 2))
+    for k in range(300):
+        shape = k % 5  # any heading, along x, along y, nearly along x, hovering
+        step = {0: rng.normal(0.0, 40.0, (4, 2)), 1: [[rng.normal(0.0, 60.0), 0.0]] * 4,
+                2: [[0.0, rng.normal(0.0, 60.0)]] * 4, 3: [[50.0, 1e-8]] * 4,
+                4: np.zeros((4, 2))}[shape]  # fmt: skip
+        there = here + np.asarray(step)
+        first = k % 50 == 0
+        found = update_belief(belief, here, there, ROV_LIKE, first_step=first)
+        for e in range(4):
+            pod = np.minimum(_pod(belief.points_xy, here[e], there[e], ROV_LIKE, first_step=first),
+                             1.0 - 1e-12)  # fmt: skip
+            assert found[e] == pytest.approx(weights[e] @ pod / weights[e].sum(), rel=1e-9)
+            weights[e] *= 1.0 - pod
+        np.testing.assert_array_equal(belief.weights, weights)
+        here = there
+
+
 @pytest.mark.parametrize("kind", ["grid", "particles"])
 @pytest.mark.parametrize("sensor", [ROV_LIKE.replace(detection_probability=1.0), VISUAL])
 def test_total_probability_stays_one_over_thousands_of_updates(cloud, kind, sensor):

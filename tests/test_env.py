@@ -173,6 +173,21 @@ def test_sb3_adapter_autoresets_with_terminal_observation() -> None:
     pytest.fail("no episode ended")
 
 
+def test_the_sb3_adapter_infos_are_the_engine_info_of_each_episode() -> None:
+    vec = SubSearchVecEnvSB3(num_envs=3, seed=0, **FAST)
+    vec.reset()
+    vec.engine.state.device[:, 0, :2] = vec.engine.cloud_xy[:3]  # searching: every figure moves
+    for _ in range(30):
+        _, _, dones, infos = vec.step(np.random.default_rng(0).uniform(-1, 1, (3, 2)))
+        if dones.any():
+            continue
+        columns = vec.engine.info()
+        for e, info in enumerate(infos):
+            expected = {k: v[e].item() for k, v in columns.items()}
+            assert info == expected
+            assert [type(v) for v in info.values()] == [type(v) for v in expected.values()]
+
+
 def test_particle_belief_runs_the_same_api() -> None:
     env = SubSearchEnv(belief={"kind": "particles"}, **FAST)
     obs, _ = env.reset(seed=0)
@@ -196,6 +211,37 @@ def test_the_particle_raster_the_step_keeps_is_the_belief_summed_again() -> None
     np.testing.assert_allclose(
         engine.raster[0] / engine.belief.mass[0], rasterise(engine.belief)[0], atol=1e-12
     )
+
+
+@pytest.mark.parametrize("devices", [("rov",), ("rov", "auv")])
+def test_a_straight_run_looked_at_once_leaves_the_belief_of_a_look_per_leg(devices) -> None:
+    # The step takes a particle belief's straight run of legs as one look; one leg a step
+    # looks leg by leg. Both must leave the same weights and, to rounding, the same POS.
+    from subsearch_env.envs.multi_env import make_engine
+    from subsearch_env.envs.search_env import make_config
+
+    rng = np.random.default_rng(2)
+    commands = rng.uniform(-1.0, 1.0, (60, len(devices), 2))
+    commands[::3] = commands[1::3]  # straight runs across decisions too
+    results = []
+    for interval_s, sub_steps, repeats in ((120.0, 4, 1), (30.0, 1, 4)):
+        config = make_config(decision_interval_s=interval_s, sub_steps=sub_steps,
+                             belief={"kind": "particles"}, **FAST)  # fmt: skip
+        engine = make_engine("ionian", config, 1, devices, 1)
+        engine.reset(np.ones(1, dtype=bool), np.random.default_rng(0))
+        s = engine.state
+        s.targets[:] = 1e6  # never found: both runs take every leg
+        s.device[0, :, :2] = engine.cloud_xy[0]
+        s.clock[0, 0] = engine.deployment_s.max()
+        for command in commands:
+            for _ in range(repeats):
+                engine.advance(command[None])
+        assert engine.belief.mass[0] < 0.9  # it searched the cloud
+        results.append((engine.belief.weights.copy(), s.clock[0, 1], s.device.copy()))
+    (w_run, pos_run, device_run), (w_leg, pos_leg, device_leg) = results
+    np.testing.assert_array_equal(device_run, device_leg)
+    np.testing.assert_array_equal(w_run, w_leg)
+    assert pos_run == pytest.approx(pos_leg, rel=1e-12)
 
 
 @pytest.mark.parametrize(

@@ -144,6 +144,27 @@ def test_first_step_and_hovering():
     assert detect(near, here, here, VISUAL, [0.0], first_step=True)[1][0] == 0.0  # no track
 
 
+def test_a_definite_range_step_newly_covers_its_capsule_less_the_disc_at_its_start():
+    # the reference is the geometry itself: distance to the segment through its clamped
+    # projection, and to seg_start
+    rng = np.random.default_rng(5)
+    reach = ROV_LIKE.reach_m
+    for _ in range(200):
+        a = rng.normal(0.0, 50.0, 2)
+        kind = rng.integers(4)
+        d = {0: rng.normal(0.0, 40.0, 2), 1: np.array([rng.normal(0.0, 40.0), 0.0]),
+             2: np.array([0.0, rng.normal(0.0, 40.0)]), 3: np.zeros(2)}[kind]  # fmt: skip
+        targets = a + rng.uniform(-2.0 * reach, 2.0 * reach, (500, 2)) + d * rng.random((500, 1))
+        r = targets - a
+        t = np.clip(r @ d / (d @ d), 0.0, 1.0) if d @ d > 0 else np.zeros(len(r))
+        near = np.hypot(*(r - t[:, None] * d).T) <= reach
+        in_view = np.hypot(*r.T) <= reach
+        for first in (False, True):
+            pod = _pod(targets, a, a + d, ROV_LIKE, first_step=first)
+            expected = near & (first | ~in_view)
+            np.testing.assert_array_equal(pod, np.where(expected, 0.95, 0.0))
+
+
 def test_inverse_cube_on_and_near_the_track_is_finite():
     start, end = np.array([[0.0, 0.0]] * 3), np.array([[10.0, 0.0]] * 3)
     targets = np.array([[5.0, 0.0], [12.0, 0.0], [12.0, 1e-9]])

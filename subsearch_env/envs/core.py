@@ -2,15 +2,17 @@
 
 ``step_batch`` moves every device through its decision interval in ``sub_steps`` legs (turn
 toward the commanded heading within the turn-rate limit, then a straight leg). After each
-device's leg: the Bayesian update of its episode's shared belief for the leg's swath
-(``search.belief``; looks are independent, so fusing them one after another is exact), and
-the detection test of every target not yet found, with the same sensor model
-(``search.sensors``). Then the clock, cost and the team's reward, and each device's
-observation. SubSearch-v0 is E = 1, A = 1; its vector env E = N, A = 1; the PettingZoo env
-A = number of devices. Episodes run in parallel threads; nothing here exists twice. Python
-calls it through ``run_batch`` (``run_one`` for one episode, without threads), which view its
-arrays from a table of their addresses (:func:`buffer_table`): a call then unboxes two
-arguments, not 26.
+device's leg: the detection test of every target not yet found, and the Bayesian update of
+its episode's shared belief for the leg's swath (``search.belief``; looks are independent, so
+fusing them one after another is exact), with the same sensor model (``search.sensors``). A
+particle belief takes a device's straight run of legs as one look when the run ends: the
+sensor models make any cut of a path into legs give the same looks, and one look visits the
+particles near the run once rather than once per leg. Then the clock, cost and the team's
+reward, and each device's observation. SubSearch-v0 is E = 1, A = 1; its vector env E = N,
+A = 1; the PettingZoo env A = number of devices. Episodes run in parallel threads; nothing
+here exists twice. Python calls it through ``run_batch`` (``run_one`` for one episode,
+without threads), which view its arrays from a table of their addresses
+(:func:`buffer_table`): a call then unboxes two arguments, not 26.
 """
 
 from __future__ import annotations
@@ -25,7 +27,13 @@ from numba import types as nb_types
 from numba.core import cgutils
 from numba.extending import intrinsic
 
-from ..search.belief import _MAX_POD, _update_grid, _update_particles, cell_mass
+from ..search.belief import (
+    _MAX_POD,
+    CHUNK,
+    cell_mass,
+    update_grid_row,
+    update_particle_row,
+)
 from ..search.sensors import SensorKernel, point_pod
 from .types import KernelParams
 
@@ -54,6 +62,8 @@ AGENT_COLUMNS = (
 )  # fmt: skip
 _SPEED, _TURN, _SWATH, _COST_RATE, _READY, _LEAVES, _MODEL, _REACH, _PD, _HAZARD = range(10)
 _ELAPSED, _POS, _COST, _SWEPT, _UNBILLED = range(5)
+_NO_RUN, _RUN, _FIRST_RUN = range(3)  # a device's straight run not yet looked along
+_ON_HEADING_RAD = 1e-12  # a heading error below this is rounding, not a turn
 
 
 def discrete_actions() -> np.ndarray:
@@ -107,26 +117,71 @@ def _raster_particles(
 @numba.njit(cache=True, inline="always")
 def _leg(
     device: np.ndarray, e: int, a: int, an: float, ae: float, agent: np.ndarray, dt: float
-) -> tuple[float, float, float, float]:
-    """Turn toward the command within the turn-rate limit, then run straight: (x0, y0, x1, y1).
+) -> tuple[float, float, float, float, float]:
+    """Turn toward the command within the turn-rate limit, then run straight: (x0, y0, x1, y1,
+    the leg's heading).
 
-    A turn at constant rate moves along the mean heading: the leg is the arc's chord.
+    A turn at constant rate moves along the mean heading: the leg is the arc's chord. A heading
+    already within rounding of the command is kept as it is, so that a straight run's legs
+    share one heading exactly and its looks can be taken as one (``step_batch``).
     """
     x, y, heading = device[e, a, 0], device[e, a, 1], device[e, a, 2]
     command = math.sqrt(an * an + ae * ae)
     turn = 0.0
     if command > 1e-9:
         wanted = (math.atan2(ae, an) - heading + math.pi) % (2.0 * math.pi) - math.pi
-        limit = agent[a, _TURN] * dt
-        turn = min(max(wanted, -limit), limit)
+        if abs(wanted) > _ON_HEADING_RAD:
+            limit = agent[a, _TURN] * dt
+            turn = min(max(wanted, -limit), limit)
     speed = min(command, 1.0) * agent[a, _SPEED]
     mean_heading = heading + 0.5 * turn
     x1 = x + speed * dt * math.cos(mean_heading)
     y1 = y + speed * dt * math.sin(mean_heading)
     device[e, a, 0], device[e, a, 1] = x1, y1
-    device[e, a, 2] = (heading + turn + math.pi) % (2.0 * math.pi) - math.pi
+    if turn != 0.0:
+        device[e, a, 2] = (heading + turn + math.pi) % (2.0 * math.pi) - math.pi
     device[e, a, 3] = speed
-    return x, y, x1, y1
+    return x, y, x1, y1, mean_heading
+
+
+@numba.njit(cache=True, inline="always")
+def _sensor(agent: np.ndarray, a: int) -> SensorKernel:
+    return SensorKernel(int(agent[a, _MODEL]), agent[a, _REACH], agent[a, _PD], agent[a, _HAZARD])
+
+
+@numba.njit(cache=True, inline="always")
+def _look(
+    e: int, x0: float, y0: float, x1: float, y1: float, first: bool, sensor: SensorKernel,
+    clock: np.ndarray, grid_weights: np.ndarray, particle_weights: np.ndarray,
+    mass: np.ndarray, points: np.ndarray, index_start: np.ndarray, raster: np.ndarray,
+    p: KernelParams, scratch: np.ndarray, changed: np.ndarray,
+) -> None:  # fmt: skip
+    """Bayes' update of episode e's belief after a missed look along (x0, y0) -> (x1, y1), and
+    its probability of success so far; ``changed`` (i0, i1, j0, j1) grows to the cells whose
+    mass the look changed."""
+    n_x, n_y = raster.shape[1], raster.shape[2]
+    reach = sensor.reach_m
+    # the cells within reach of the look, unclipped
+    li0 = int(math.floor((min(x0, x1) - reach - p.grid_x0_m) / p.cell_m))
+    li1 = int(math.floor((max(x0, x1) + reach - p.grid_x0_m) / p.cell_m))
+    lj0 = int(math.floor((min(y0, y1) - reach - p.grid_y0_m) / p.cell_m))
+    lj1 = int(math.floor((max(y0, y1) + reach - p.grid_y0_m) / p.cell_m))
+    if li1 < 0 or li0 >= n_x or lj1 < 0 or lj0 >= n_y:
+        return  # off the grid (in transit): the belief has no mass there
+    if p.particles:
+        looked = update_particle_row(
+            particle_weights[e], mass, e, raster[e], points, index_start, p.index_split,
+            p.grid_x0_m, p.grid_y0_m, p.cell_m, n_y, x0, y0, x1, y1, first, sensor, scratch,
+        )  # fmt: skip
+    else:
+        looked = update_grid_row(
+            grid_weights[e], mass, e, p.grid_x0_m, p.grid_y0_m, p.cell_m, p.subsamples, x0, y0,
+            x1, y1, first, sensor,
+        )  # fmt: skip
+    clock[e, _POS] += (1.0 - clock[e, _POS]) * looked
+    if looked > 0.0:
+        changed[0], changed[1] = min(changed[0], li0), max(changed[1], li1)
+        changed[2], changed[3] = min(changed[2], lj0), max(changed[3], lj1)
 
 
 @numba.njit(cache=True, parallel=True)
@@ -173,11 +228,11 @@ def step_batch(
         if done[e]:
             reward[e] = 0.0  # stepped after its end: the callers refuse this
             continue
-        seg_start = np.empty((1, 2))
-        seg_end = np.empty((1, 2))
-        first = np.empty(1, dtype=np.bool_)
-        looked = np.empty(1)
-        i0, i1, j0, j1 = n_x, -1, n_y, -1
+        scratch = np.empty(CHUNK, dtype=np.int64)
+        changed = np.array([n_x, -1, n_y, -1])  # cells i0, i1, j0, j1 whose mass changed
+        # each device's straight run not yet looked along: x0, y0, x1, y1, heading
+        run = np.empty((n_agents, 5))
+        run_state = np.full(n_agents, _NO_RUN, dtype=np.int8)
         elapsed0, pos0, mass0 = clock[e, _ELAPSED], clock[e, _POS], mass[e]
         cost_usd = 0.0
         for leg in range(p.sub_steps):
@@ -191,38 +246,31 @@ def step_batch(
                     continue  # still launching and descending
                 an = min(max(actions[e, a, 0], -1.0), 1.0)
                 ae = min(max(actions[e, a, 1], -1.0), 1.0)
-                x0, y0, x1, y1 = _leg(device, e, a, an, ae, agent, dt)
-                seg_start[0, 0], seg_start[0, 1] = x0, y0
-                seg_end[0, 0], seg_end[0, 1] = x1, y1
-                first[0] = not on_station[e, a]
+                x0, y0, x1, y1, heading = _leg(device, e, a, an, ae, agent, dt)
+                first = not on_station[e, a]
                 on_station[e, a] = True
-                reach = agent[a, _REACH]
-                sensor = SensorKernel(
-                    int(agent[a, _MODEL]), reach, agent[a, _PD], agent[a, _HAZARD]
-                )
-                # the cells within reach of the leg, unclipped
-                li0 = int(math.floor((min(x0, x1) - reach - p.grid_x0_m) / p.cell_m))
-                li1 = int(math.floor((max(x0, x1) + reach - p.grid_x0_m) / p.cell_m))
-                lj0 = int(math.floor((min(y0, y1) - reach - p.grid_y0_m) / p.cell_m))
-                lj1 = int(math.floor((max(y0, y1) + reach - p.grid_y0_m) / p.cell_m))
-                if li1 < 0 or li0 >= n_x or lj1 < 0 or lj0 >= n_y:
-                    looked[0] = 0.0  # off the grid (in transit): the belief has no mass there
-                elif p.particles:
-                    _update_particles(
-                        particle_weights[e : e + 1], mass[e : e + 1], points, index_start,
-                        p.index_split, p.grid_x0_m, p.grid_y0_m, p.cell_m, n_y, seg_start,
-                        seg_end, first, sensor, looked, raster[e : e + 1],
-                    )  # fmt: skip
+                sensor = _sensor(agent, a)
+                if not p.particles:
+                    _look(e, x0, y0, x1, y1, first, sensor, clock, grid_weights,
+                          particle_weights, mass, points, index_start, raster, p, scratch,
+                          changed)  # fmt: skip
+                elif run_state[a] != _NO_RUN and heading == run[a, 4]:
+                    run[a, 2], run[a, 3] = x1, y1  # the straight run goes on
                 else:
-                    _update_grid(
-                        grid_weights[e : e + 1], mass[e : e + 1], p.grid_x0_m, p.grid_y0_m,
-                        p.cell_m, p.subsamples, seg_start, seg_end, first, sensor, looked,
-                    )  # fmt: skip
-                clock[e, _POS] += (1.0 - clock[e, _POS]) * looked[0]
+                    # A straight run's particles are looked at once, when it ends: cutting a
+                    # path into legs changes no look (``sensors``), and the targets are tested
+                    # leg by leg below, so nothing reads the belief in between.
+                    if run_state[a] != _NO_RUN:
+                        _look(e, run[a, 0], run[a, 1], run[a, 2], run[a, 3],
+                              run_state[a] == _FIRST_RUN, sensor, clock, grid_weights,
+                              particle_weights, mass, points, index_start, raster, p, scratch,
+                              changed)  # fmt: skip
+                    run[a, 0], run[a, 1], run[a, 2], run[a, 3], run[a, 4] = x0, y0, x1, y1, heading
+                    run_state[a] = _FIRST_RUN if first else _RUN
                 half = 0.5 * agent[a, _SWATH]
                 length = math.hypot(x1 - x0, y1 - y0)
                 clock[e, _SWEPT] += length * agent[a, _SWATH] + (
-                    math.pi * half * half if first[0] else 0.0
+                    math.pi * half * half if first else 0.0
                 )
                 dx, dy = x1 - x0, y1 - y0
                 for k in range(targets.shape[1]):
@@ -230,15 +278,12 @@ def step_batch(
                         continue
                     pod = point_pod(
                         targets[e, k, 0], targets[e, k, 1], x0, y0, dx, dy, dx * dx + dy * dy,
-                        sensor, first[0],
+                        sensor, first,
                     )  # fmt: skip
                     counter = ((steps[e] * p.sub_steps + leg) * n_agents + a) * 64 + k
                     if _uniform(key[e], counter) < min(pod, _MAX_POD):
                         found[e, k] = True
                         found_at_s[e, k] = now + dt
-                if looked[0] > 0.0:  # the cells whose raster and coarse blocks changed
-                    i0, i1 = min(i0, li0), max(i1, li1)
-                    j0, j1 = min(j0, lj0), max(j1, lj1)
             clock[e, _ELAPSED] = now + dt
             all_found = True
             for k in range(targets.shape[1]):
@@ -252,6 +297,11 @@ def step_batch(
             if clock[e, _ELAPSED] >= p.horizon_s or spent:
                 truncated[e] = True
                 break
+        for a in range(n_agents):
+            if run_state[a] != _NO_RUN:
+                _look(e, run[a, 0], run[a, 1], run[a, 2], run[a, 3], run_state[a] == _FIRST_RUN,
+                      _sensor(agent, a), clock, grid_weights, particle_weights, mass, points,
+                      index_start, raster, p, scratch, changed)  # fmt: skip
         done[e] = terminated[e] or truncated[e]
         steps[e] += 1
         hours = (clock[e, _ELAPSED] - elapsed0 + clock[e, _UNBILLED]) / 3600.0
@@ -269,9 +319,9 @@ def step_batch(
         reward[e] = reward_parts[e, 0] + reward_parts[e, 1] + shaping
         rescaled = mass[e] > mass0  # the belief was rescaled to sum 1: every cell changed
         if rescaled:
-            i0, i1, j0, j1 = 0, n_x - 1, 0, n_y - 1
-        i0, i1 = max(i0, 0), min(i1, n_x - 1)
-        j0, j1 = max(j0, 0), min(j1, n_y - 1)
+            changed[0], changed[1], changed[2], changed[3] = 0, n_x - 1, 0, n_y - 1
+        i0, i1 = max(changed[0], 0), min(changed[1], n_x - 1)
+        j0, j1 = max(changed[2], 0), min(changed[3], n_y - 1)
         belief_changed = i0 <= i1 and j0 <= j1
         if belief_changed:
             if p.particles and rescaled:  # else the updates kept the raster up to date

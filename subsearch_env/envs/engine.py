@@ -345,6 +345,32 @@ class SearchEngine:
             "reward_shaping": self.reward_parts[rows, 2].copy(),
         }
 
+    def info_rows(self) -> list[dict[str, Any]]:
+        """:meth:`info` of every episode as a dict of Python scalars, one per episode (what an
+        SB3 ``VecEnv`` hands on); written out key by key, a dict display being twice as fast
+        as ``dict(zip(...))`` at 64 episodes a step."""
+        s = self.state
+        return [
+            {
+                "elapsed_s": elapsed,
+                "found": found,
+                "targets_found": targets_found,
+                "probability_of_success": pos,
+                "cost_usd": cost,
+                "area_swept_m2": swept,
+                "reward_time": time_part,
+                "reward_cost": cost_part,
+                "reward_shaping": shaping_part,
+            }
+            for elapsed, found, targets_found, pos, cost, swept, time_part, cost_part,
+            shaping_part in zip(
+                s.clock[:, 0].tolist(), s.found.all(axis=1).tolist(),
+                s.found.sum(axis=1).tolist(), s.clock[:, 1].tolist(), s.clock[:, 2].tolist(),
+                s.clock[:, 3].tolist(), self.reward_parts[:, 0].tolist(),
+                self.reward_parts[:, 1].tolist(), self.reward_parts[:, 2].tolist(),
+            )
+        ]  # fmt: skip
+
     def frame(self, e: int, tracks_m: Sequence[np.ndarray], show_targets: bool):  # noqa: ANN201
         """The viewer's picture of episode ``e`` (see :mod:`.viewer`); imported lazily."""
         from .viewer import Frame

@@ -69,8 +69,7 @@ class EngineVecEnv(VecEnv):
         ended = result.terminated | result.truncated
         # One dict per episode from whole columns, then a copy per slot (a slot's dict is its
         # own: wrappers add keys): E A dicts of numpy scalars would cost more than the step.
-        columns = {k: v.tolist() for k, v in self.engine.info().items()}
-        infos = [dict(zip(columns, row)) for row in zip(*columns.values())]
+        infos = self.engine.info_rows()
         if self.n_agents > 1:
             infos = [dict(row) for row in infos for _ in range(self.n_agents)]
         obs = result.obs.reshape(self.num_envs, -1)

@@ -50,6 +50,7 @@ __all__ = [
     "SensorKernel",
     "detect",
     "inverse_cube_sweep_width_m",
+    "newly_covered",
     "numeric_sweep_width_m",
     "point_pod",
 ]
@@ -190,6 +191,26 @@ def _track_integral(x2: float, s0: float, s1: float) -> float:
 
 
 @_inline
+def newly_covered(
+    rx: float, ry: float, dx: float, dy: float, length_sq: float, reach_sq: float, first_step: bool
+) -> bool:
+    """Definite range: is offset (rx, ry) from seg_start in the region the step a -> a + (dx, dy)
+    newly covers (within reach of the segment, and not in view at seg_start unless
+    ``first_step``)?
+
+    Written without division or branches: the belief's particle update runs it on every
+    particle near a step, and the detection test of a true target runs the same predicate.
+    """
+    start_sq = rx * rx + ry * ry
+    along = rx * dx + ry * dy  # |d| times the projection on the segment
+    cross = rx * dy - ry * dx  # |d| times the lateral offset
+    beside = (cross * cross <= reach_sq * length_sq) & (along > 0.0) & (along < length_sq)
+    beyond = (start_sq - 2.0 * along + length_sq <= reach_sq) & (along >= length_sq)
+    in_view = start_sq <= reach_sq  # at seg_start: the previous step counted this pass
+    return (beside | beyond | (first_step & in_view)) & (first_step | (not in_view))
+
+
+@_inline
 def point_pod(
     px: float,
     py: float,
@@ -206,14 +227,9 @@ def point_pod(
     ry = py - ay
     reach_sq = sensor.reach_m * sensor.reach_m
     if sensor.model == DEFINITE_RANGE:
-        if not first_step and rx * rx + ry * ry <= reach_sq:
-            return 0.0  # in view at seg_start: the previous step counted this pass
-        t = 0.0
-        if length_sq > 0.0:
-            t = min(max((rx * dx + ry * dy) / length_sq, 0.0), 1.0)
-        ex = rx - t * dx
-        ey = ry - t * dy
-        return sensor.detection_probability if ex * ex + ey * ey <= reach_sq else 0.0
+        if newly_covered(rx, ry, dx, dy, length_sq, reach_sq, first_step):
+            return sensor.detection_probability
+        return 0.0
     if length_sq == 0.0:
         return 0.0  # effort is track length: a hovering searcher adds none
     length = math.sqrt(length_sq)
