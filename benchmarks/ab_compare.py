@@ -12,7 +12,10 @@ better):
 - ``single``: k steps/s of one ``SubSearchEnv``, random actions, resets included;
 - ``search``: M device-steps/s of a 1,024-env vector env, every device over the cloud;
 - ``ship``: the same from the host ship, as ``bench_env.py``'s random-action figure;
-- ``multi``: k steps/s of ``multi_search_v0.parallel_env`` as ``bench_multi.py`` runs it.
+- ``multi``: k steps/s of ``multi_search_v0.parallel_env`` as ``bench_multi.py`` runs it;
+- ``ppo``: k decisions/s of PPO training's SB3 env (64 envs, one thread), replaying 300
+  decisions of the shipped model's commands (each tree records them with its own env: they
+  agree while the trees' observations do).
 """
 
 from __future__ import annotations
@@ -108,12 +111,48 @@ def _multi() -> Callable[[], float]:
     return lambda: _rate(step, 1.0) / 1e3
 
 
+def _ppo() -> Callable[[], float]:
+    import numba
+    import torch
+    from stable_baselines3 import PPO
+
+    from agents.config import DEFAULT_CONFIG, load_train_config
+    from subsearch_env.envs import SubSearchVecEnvSB3
+
+    numba.set_num_threads(1)  # as the training config runs the env
+    torch.set_num_threads(1)
+    config = load_train_config(DEFAULT_CONFIG)
+    n = config.ppo.n_envs
+
+    def make() -> SubSearchVecEnvSB3:
+        return SubSearchVecEnvSB3(n, config.env.scenario, config.ppo.seed, **config.env.kwargs())
+
+    # the shipped searcher's commands for 300 decisions of its training envs, replayed
+    venv = make()
+    model = PPO.load(Path(__file__).parents[1] / "agents/models/ppo_ionian_rov.zip", device="cpu")
+    obs, commands = venv.reset(), []
+    for _ in range(300):
+        commands.append(model.predict(obs, deterministic=True)[0])
+        obs = venv.step(commands[-1])[0]
+
+    def rate() -> float:
+        venv.seed(config.ppo.seed)
+        venv.reset()
+        start = time.perf_counter()
+        for command in commands:
+            venv.step(command)
+        return len(commands) * n / (time.perf_counter() - start) / 1e3
+
+    return rate
+
+
 WORKLOADS = {
     "drift": _drift,
     "single": _single,
     "search": _search,
     "ship": _ship,
     "multi": _multi,
+    "ppo": _ppo,
 }
 
 

@@ -222,17 +222,21 @@ def step_batch(
                 return False
     n_x, n_y = raster.shape[1], raster.shape[2]
     leg_s = p.interval_s / p.sub_steps
+    # workspaces, a row per episode: made once a call, not once an episode
+    scratches = np.empty((n_episodes, CHUNK), dtype=np.int64)
+    changes = np.empty((n_episodes, 4), dtype=np.int64)  # cells i0, i1, j0, j1 whose mass changed
+    # each device's straight run not yet looked along: x0, y0, x1, y1, heading
+    runs = np.empty((n_episodes, n_agents, 5))
+    run_states = np.empty((n_episodes, n_agents), dtype=np.int8)
     for e in numba.prange(n_episodes):
         terminated[e] = False
         truncated[e] = False
         if done[e]:
             reward[e] = 0.0  # stepped after its end: the callers refuse this
             continue
-        scratch = np.empty(CHUNK, dtype=np.int64)
-        changed = np.array([n_x, -1, n_y, -1])  # cells i0, i1, j0, j1 whose mass changed
-        # each device's straight run not yet looked along: x0, y0, x1, y1, heading
-        run = np.empty((n_agents, 5))
-        run_state = np.full(n_agents, _NO_RUN, dtype=np.int8)
+        scratch, changed, run, run_state = scratches[e], changes[e], runs[e], run_states[e]
+        changed[0], changed[1], changed[2], changed[3] = n_x, -1, n_y, -1
+        run_state[:] = _NO_RUN
         elapsed0, pos0, mass0 = clock[e, _ELAPSED], clock[e, _POS], mass[e]
         cost_usd = 0.0
         for leg in range(p.sub_steps):
@@ -268,7 +272,7 @@ def step_batch(
                     run[a, 0], run[a, 1], run[a, 2], run[a, 3], run[a, 4] = x0, y0, x1, y1, heading
                     run_state[a] = _FIRST_RUN if first else _RUN
                 half = 0.5 * agent[a, _SWATH]
-                length = math.hypot(x1 - x0, y1 - y0)
+                length = device[e, a, 3] * dt  # the leg's speed
                 clock[e, _SWEPT] += length * agent[a, _SWATH] + (
                     math.pi * half * half if first else 0.0
                 )
