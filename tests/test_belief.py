@@ -161,7 +161,7 @@ def test_the_particle_index_changes_which_particles_are_visited_not_the_update(c
     rng = np.random.default_rng(4)
     beliefs = [
         belief_prior(cloud, BeliefConfig(kind="particles", index_split=split), batch_size=3)
-        for split in (1, 4, 7)
+        for split in (1, 4, 3)  # 3: index edges off the binary grid of the cells' edges
     ]
     assert beliefs[1].index_start.shape == (beliefs[1].grid.n_x * beliefs[1].grid.n_y * 16 + 1,)
     np.testing.assert_array_equal(rasterise(beliefs[0]), rasterise(beliefs[1]))

@@ -82,7 +82,7 @@ __all__ = [
 _MAX_POD = 1.0 - 1e-12
 _HALF_DIAGONAL = 0.5 * math.sqrt(2.0)  # of a square cell, in cell sides
 _RENORMALISE_BELOW = 1e-3
-# crescent rows: bounds widened past rounding; sides this near parallel to x bound no row
+# index ranges widened past rounding; crescent sides this near parallel to x bound no row
 _MARGIN_M = 1e-6
 _PARALLEL = 1e-6
 # every division in the kernels is guarded, so numpy's error model spares the checks
@@ -237,13 +237,13 @@ def belief_prior(particles_xy: ArrayLike, config: BeliefConfig, batch_size: int)
         weights = np.repeat(prior[None], batch_size, axis=0)  # writable, even for B = 1
         return GridBelief(grid, config.subsamples, prior, weights, mass)
     split = config.index_split
-    grid.cell_index(points)  # every point on the grid
-    fine_m = grid.cell_m / split  # index cells by the kernels' floor((x - origin) / cell)
-    fine_i = np.floor((points[:, 0] - grid.origin_x_m) / fine_m).astype(np.int64)
-    fine_j = np.floor((points[:, 1] - grid.origin_y_m) / fine_m).astype(np.int64)
-    fine_i = np.clip(fine_i, 0, grid.n_x * split - 1)  # rounding at the grid's edges
-    fine_j = np.clip(fine_j, 0, grid.n_y * split - 1)
-    (i, si), (j, sj) = np.divmod(fine_i, split), np.divmod(fine_j, split)
+    # each point in its cell as the histogram has it, whatever the split (a point on a cell's
+    # edge would otherwise change cells with it), then in the index cell of its offset there
+    i, j = grid.cell_index(points)
+    along_x = (points[:, 0] - grid.origin_x_m) / grid.cell_m - i
+    along_y = (points[:, 1] - grid.origin_y_m) / grid.cell_m - j
+    si = np.clip(np.floor(along_x * split).astype(np.int64), 0, split - 1)
+    sj = np.clip(np.floor(along_y * split).astype(np.int64), 0, split - 1)
     key = ((i * grid.n_y + j) * split + si) * split + sj
     order = np.argsort(key, kind="stable")
     counts = np.bincount(key, minlength=grid.n_x * grid.n_y * split * split)
@@ -601,11 +601,12 @@ def update_particle_row(
     length_sq = dx * dx + dy * dy
     found_weight = 0.0
     if sensor.model != DEFINITE_RANGE or first_step:
+        reach_out = reach_m + _MARGIN_M
         i0, i1 = _cell_range(
-            min(ax, bx) - reach_m, max(ax, bx) + reach_m, origin_x, fine_m, n_fine_x
+            min(ax, bx) - reach_out, max(ax, bx) + reach_out, origin_x, fine_m, n_fine_x
         )
         j0, j1 = _cell_range(
-            min(ay, by) - reach_m, max(ay, by) + reach_m, origin_y, fine_m, n_fine_y
+            min(ay, by) - reach_out, max(ay, by) + reach_out, origin_y, fine_m, n_fine_y
         )
         for i in range(i0, i1 + 1):
             found_weight += _visit_row(
