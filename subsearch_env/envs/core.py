@@ -272,7 +272,7 @@ def step_batch(
                     run[a, 0], run[a, 1], run[a, 2], run[a, 3], run[a, 4] = x0, y0, x1, y1, heading
                     run_state[a] = _FIRST_RUN if first else _RUN
                 half = 0.5 * agent[a, _SWATH]
-                length = device[e, a, 3] * dt  # the leg's speed
+                length = device[e, a, 3] * dt  # its speed times its time: the chord
                 clock[e, _SWEPT] += length * agent[a, _SWATH] + (
                     math.pi * half * half if first else 0.0
                 )

@@ -590,8 +590,8 @@ def update_particle_row(
 
     A definite-range step after the first newly covers only a crescent (``sensors``): its
     index rows are cut to the parts of the rectangle {0 < s <= |d| + R, |l| <= R} (s along the
-    step from seg_start, l across it) outside the disc at seg_start, about a third of the
-    step's bounding box. Other steps visit the whole box.
+    step from seg_start, l across it) outside the disc at seg_start: half the particles of the
+    step's bounding box, for the shipped policy's legs. Other steps visit the whole box.
     """
     n_fine_x = (index_start.shape[0] - 1) // (n_y * split)
     n_fine_y = n_y * split
