@@ -458,6 +458,14 @@ def _cell_range(lo: float, hi: float, origin: float, cell_m: float, n: int) -> t
     return first, last
 
 
+@_inline
+def _span(lo: float, hi: float, origin: float, cell_m: float, n: int) -> tuple[int, int]:
+    """:func:`_cell_range` of [lo, hi], or the empty range (1, 0) if lo > hi."""
+    if lo > hi:
+        return 1, 0
+    return _cell_range(lo, hi, origin, cell_m, n)
+
+
 @_jit
 def _settle_mass(weights_row: np.ndarray, mass: np.ndarray, k: int, found_weight: float) -> float:
     """Z <- Z - found; returns the found probability. Renormalises the row when Z gets small."""
@@ -651,19 +659,14 @@ def update_particle_row(
         far = max(abs(xa), abs(xb))
         gap = math.sqrt(reach_m * reach_m - far * far) - _MARGIN_M if far < reach_m else 0.0
         # the row's cells left and right of the chord (one range where there is none)
-        j0, j1 = _cell_range(
-            ay + y_lo, ay + (min(y_hi, -gap) if gap > 0.0 else y_hi), origin_y, fine_m,
-            n_fine_y,
-        )  # fmt: skip
-        k0, k1 = 1, 0
         if gap > 0.0:
-            k0, k1 = _cell_range(ay + max(y_lo, gap), ay + y_hi, origin_y, fine_m, n_fine_y)
-            if y_lo > -gap:
-                j0, j1 = 1, 0
-            if y_hi < gap:
-                k0, k1 = 1, 0
+            j0, j1 = _span(ay + y_lo, ay + min(y_hi, -gap), origin_y, fine_m, n_fine_y)
+            k0, k1 = _span(ay + max(y_lo, gap), ay + y_hi, origin_y, fine_m, n_fine_y)
             if j0 <= j1 and k0 <= k1 and k0 <= j1 + 1:  # they meet: each cell visited once
                 j1, k0, k1 = k1, 1, 0
+        else:
+            j0, j1 = _span(ay + y_lo, ay + y_hi, origin_y, fine_m, n_fine_y)
+            k0, k1 = 1, 0
         found_weight += _visit_row(
             weights_row, raster_row, points, index_start, split, n_y, i, j0, j1, ax, ay, dx,
             dy, length_sq, sensor, first_step, scratch,
