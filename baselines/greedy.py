@@ -46,7 +46,7 @@ class GreedyBelief(BaselinePolicy):
         self._row_block = np.searchsorted(setup.block_x, np.arange(g.n_x), side="right") - 1
         self._col_block = np.searchsorted(setup.block_y, np.arange(g.n_y), side="right") - 1
         self._block_cells = np.outer(np.diff(setup.block_x), np.diff(setup.block_y))
-        # the observation scales window cells by the mean cells per block (core.observe)
+        # the observation scales window cells by the mean cells per block (core.observe_rows)
         self._cells_per_block = g.n_x * g.n_y / setup.coarse_cells**2
 
     def belief(self, xy: NDArray, obs: NDArray) -> NDArray[np.float64]:

@@ -15,7 +15,9 @@ better):
 - ``multi``: k steps/s of ``multi_search_v0.parallel_env`` as ``bench_multi.py`` runs it;
 - ``ppo``: k decisions/s of PPO training's SB3 env (64 envs, one thread), replaying 300
   decisions of the shipped model's commands (each tree records them with its own env: they
-  agree while the trees' observations do).
+  agree while the trees' observations do);
+- ``rollout``: ``ppo`` with the policy's forward pass on each observation between steps, as
+  in a rollout (only the env is timed): what training leaves in the caches for the env.
 """
 
 from __future__ import annotations
@@ -111,7 +113,7 @@ def _multi() -> Callable[[], float]:
     return lambda: _rate(step, 1.0) / 1e3
 
 
-def _ppo() -> Callable[[], float]:
+def _ppo(forward: bool = False) -> Callable[[], float]:
     import numba
     import torch
     from stable_baselines3 import PPO
@@ -137,11 +139,16 @@ def _ppo() -> Callable[[], float]:
 
     def rate() -> float:
         venv.seed(config.ppo.seed)
-        venv.reset()
-        start = time.perf_counter()
+        obs = venv.reset()
+        seconds = 0.0
         for command in commands:
-            venv.step(command)
-        return len(commands) * n / (time.perf_counter() - start) / 1e3
+            if forward:  # what a rollout runs between steps, and leaves in the caches
+                with torch.no_grad():
+                    model.policy(torch.as_tensor(obs))
+            start = time.perf_counter()
+            obs = venv.step(command)[0]
+            seconds += time.perf_counter() - start
+        return len(commands) * n / seconds / 1e3
 
     return rate
 
@@ -153,6 +160,7 @@ WORKLOADS = {
     "ship": _ship,
     "multi": _multi,
     "ppo": _ppo,
+    "rollout": lambda: _ppo(forward=True),
 }
 
 

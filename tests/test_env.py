@@ -100,7 +100,9 @@ def test_vector_env_equals_single_envs() -> None:
 def test_forked_workers_of_an_async_vector_env_run_after_a_parallel_parent() -> None:
     # numba's OpenMP layer kills a forked child that runs a parallel kernel once its parent
     # has (Gymnasium's AsyncVectorEnv forks on Linux): a single env's kernels are serial.
-    SubSearchVectorEnv(num_envs=2, **FAST).reset(seed=0)  # the parent's parallel kernels
+    parent = SubSearchVectorEnv(num_envs=2, **FAST)
+    parent.reset(seed=0)
+    parent.step(parent.action_space.sample())  # the parent's parallel step
     envs = gym.vector.AsyncVectorEnv([lambda: gym.make("SubSearch-v0", **FAST)] * 2, context="fork")
     try:
         envs.reset(seed=0)
@@ -330,9 +332,43 @@ def test_randomised_scenario_draws_a_variant_per_episode() -> None:
 
 
 @pytest.mark.parametrize("belief", ["particles", "grid"])
+def test_a_reset_puts_back_every_buffer_a_search_changed(belief) -> None:
+    # The compiled reset: episodes reset after a search equal those of an engine that never
+    # stepped, buffer for buffer; the episode not reset keeps its state.
+    from subsearch_env.envs.core import STEP_BUFFERS
+    from subsearch_env.envs.engine import SearchEngine
+    from subsearch_env.envs.search_env import make_config
+
+    config = make_config(belief={"kind": belief}, **FAST)
+    used, fresh = (SearchEngine("ionian", config, n_episodes=3) for _ in range(2))
+
+    def rngs() -> list[np.random.Generator]:
+        return [np.random.default_rng(seed) for seed in range(3)]
+
+    used.reset(np.ones(3, dtype=bool), rngs())
+    used.state.device[:, 0, :2] = used.cloud_xy[:3]  # searching: the belief changes
+    rng = np.random.default_rng(0)
+    for _ in range(30):
+        used.step(rng.uniform(-1, 1, (3, 1, 2)))
+    kept = [buffer.copy() for buffer in used._buffers]
+    mask = np.array([True, False, True])
+    obs = used.reset(mask, rngs())
+    np.testing.assert_array_equal(obs[mask], fresh.reset(np.ones(3, dtype=bool), rngs())[mask])
+    names = [name for name, *_ in STEP_BUFFERS]
+    weights = names.index("particle_weights" if belief == "particles" else "grid_weights")
+    assert not np.array_equal(kept[weights][1], fresh._buffers[weights][1])  # it had searched
+    outputs = {"actions", "reward", "reward_parts", "terminated", "truncated"}
+    for name, a, b, before in zip(names, used._buffers, fresh._buffers, kept):
+        if a.shape[0] != 3 or name in outputs:
+            continue  # shared by the episodes, or the step's own outputs
+        np.testing.assert_array_equal(a[mask], b[mask], err_msg=name)
+        np.testing.assert_array_equal(a[1], before[1], err_msg=name)
+
+
+@pytest.mark.parametrize("belief", ["particles", "grid"])
 def test_each_observation_equals_a_full_fill_of_the_state_the_step_leaves(belief) -> None:
     # The step keeps the coarse map of a belief it did not change rather than writing it again.
-    from subsearch_env.envs.core import observe_one
+    from subsearch_env.envs.core import observe_rows
 
     env = SubSearchEnv(belief={"kind": belief}, **FAST)
     engine = env.unwrapped.engine
@@ -345,8 +381,8 @@ def test_each_observation_equals_a_full_fill_of_the_state_the_step_leaves(belief
                 engine.state.device[0, 0, :2] = engine.cloud_xy[0]
             obs, _, terminated, truncated, _ = env.step(rng.uniform(-1, 1, 2))
             s = engine.state
-            observe_one(s.device, s.clock, engine.raster, engine.coarse, engine.agent,
-                        engine.params, fill)  # fmt: skip
+            observe_rows(s.device, s.clock, engine.raster, engine.coarse, engine.agent,
+                         engine.params, fill, np.arange(1))  # fmt: skip
             np.testing.assert_array_equal(obs, fill[0, 0])
             if terminated or truncated:
                 break

@@ -17,7 +17,7 @@ from baselines.multi import MULTI_BASELINES, evaluate_team, make_team
 from subsearch_env import ConfigError, multi_search_v0
 from subsearch_env.config import from_mapping, load_yaml
 from subsearch_env.envs import SubSearchEnv
-from subsearch_env.envs.core import N_FEATURES, fill_coarse, observe
+from subsearch_env.envs.core import N_FEATURES, fill_coarse, observe_rows
 from subsearch_env.envs.multi_env import MultiSearchEnv
 from subsearch_env.envs.sb3 import MultiSearchVecEnvSB3
 
@@ -153,7 +153,8 @@ def test_each_device_observes_the_team_map_and_its_own_window() -> None:
     )
     s.device[0, :, 0] = grid.origin_x_m + (cells[:, 0] + 0.5) * cell
     s.device[0, :, 1] = grid.origin_y_m + (cells[:, 1] + 0.5) * cell
-    observe(s.device, s.clock, engine.raster, engine.coarse, engine.agent, p, engine._obs)
+    observe_rows(s.device, s.clock, engine.raster, engine.coarse, engine.agent, p, engine._obs,
+                 np.arange(engine.n_episodes))  # fmt: skip
 
     top = engine.coarse[0].max()
     cell_scale = grid.n_x * grid.n_y / (n_c * n_c) / top
@@ -203,7 +204,7 @@ def test_several_targets_are_one_joint_sample_of_the_convoy_cloud() -> None:
         drawn = env.engine.state.targets[0]
         assert np.any(np.all(np.isclose(joint, drawn), axis=(1, 2)))
     assert env.engine.cloud_xy.shape == (joint.shape[0] * 3, 2)  # the prior: the pooled cloud
-    prior = env.engine.prior_raster
+    prior = env.engine.prior_cells[0]
     assert prior.sum() == pytest.approx(1.0)
     off = multi_search_v0.parallel_env(n_targets=3, convoy={"interaction": False}, **FAST)
     assert not np.array_equal(off.engine.joint[0], joint)
@@ -393,7 +394,7 @@ def test_fleet_baselines_split_the_pattern() -> None:
 
 
 def test_each_fleet_observation_equals_a_full_fill_of_the_state_the_step_leaves() -> None:
-    from subsearch_env.envs.core import observe_one
+    from subsearch_env.envs.core import observe_rows
 
     env = multi_search_v0.parallel_env(devices=("rov", "auv"), cloud_particles=2000)
     engine = env.engine
@@ -404,8 +405,8 @@ def test_each_fleet_observation_equals_a_full_fill_of_the_state_the_step_leaves(
     for _ in range(60):
         obs, *_ = env.step({a: rng.uniform(-1, 1, 2) for a in env.agents})
         s = engine.state
-        observe_one(s.device, s.clock, engine.raster, engine.coarse, engine.agent,
-                    engine.params, fill)  # fmt: skip
+        observe_rows(s.device, s.clock, engine.raster, engine.coarse, engine.agent,
+                     engine.params, fill, np.arange(1))  # fmt: skip
         for agent, row in obs.items():
             np.testing.assert_array_equal(row, fill[0, env.possible_agents.index(agent)])
         if not env.agents:

@@ -45,8 +45,8 @@ __all__ = [
     "buffer_table",
     "discrete_actions",
     "fill_coarse",
-    "observe",
-    "observe_one",
+    "observe_rows",
+    "reset_rows",
     "run_batch",
     "run_one",
     "step_batch",
@@ -412,22 +412,19 @@ def _observe_episode(
             k += 2
 
 
-@numba.njit(cache=True, parallel=True)
-def observe(
+@numba.njit(cache=True)
+def observe_rows(
     device: np.ndarray, clock: np.ndarray, raster: np.ndarray, coarse: np.ndarray,
-    agent: np.ndarray, p: KernelParams, obs: np.ndarray,
+    agent: np.ndarray, p: KernelParams, obs: np.ndarray, rows: np.ndarray,
 ) -> None:  # fmt: skip
-    """Fill obs (E, A, D) of every episode (after a reset).
+    """Fill obs[e] (A, D) from scratch for each episode e of ``rows`` (after a reset).
 
     Maps are relative to the densest coarse block, so they lie in [0, 1] whatever the total
     mass: the coarse map is each block's mass over the largest; the window is each cell's mass
     times the cells per block over the largest block's mass, clipped at 1.
     """
-    for e in numba.prange(device.shape[0]):
+    for e in rows:
         _observe_episode(e, device, clock, raster, coarse, agent, p, obs, True)
-
-
-observe_one = _serial_twin(observe, "observe_one")
 
 
 # ``step_batch``'s arrays in its argument order, (name, dtype, ndim) each. Python hands the
@@ -519,3 +516,37 @@ def run_batch(table: np.ndarray, p: KernelParams) -> bool:
 def run_one(table: np.ndarray, p: KernelParams) -> bool:
     """:func:`step_one` on the arrays of ``table``: one episode, no threads."""
     return step_one(*_step_buffers(table), p)
+
+
+@numba.njit(cache=True)
+def reset_rows(
+    table: np.ndarray,  # the step's buffers (:func:`buffer_table`)
+    p: KernelParams,
+    rows: np.ndarray,  # (R,) int64 episodes to start again
+    start_s: float,  # the mission clock when the first device is on station
+    prior_particles: np.ndarray,  # (N,) a particle belief's prior weights, or unused (1,)
+    prior_cells: np.ndarray,  # (V, n_x, n_y) each variant's prior cell masses
+    prior_coarse: np.ndarray,  # (V, C, C) their coarse blocks
+    variant: np.ndarray,  # (E,) int64 each episode's scenario variant
+) -> None:
+    """Put episodes ``rows`` back at their start and fill their observations: the devices at
+    the host ship, the clock at ``start_s``, nothing found, the belief at its variant's prior.
+    Their targets and detection keys are the caller's draws."""
+    (_, device, on_station, clock, _, found, found_at_s, _, steps, done, _, particle_weights,
+     mass, _, _, raster, coarse, _, _, agent, obs, _, _, _, _) = _step_buffers(table)  # fmt: skip
+    for e in rows:
+        device[e] = 0.0  # the origin of the frame
+        on_station[e] = False
+        clock[e] = 0.0
+        clock[e, _ELAPSED] = start_s
+        clock[e, _UNBILLED] = start_s  # billed with the first step
+        found[e] = False
+        found_at_s[e] = np.inf
+        steps[e] = 0
+        done[e] = False
+        if p.particles:
+            particle_weights[e] = prior_particles
+        raster[e] = prior_cells[variant[e]]  # a grid belief's raster is its weights
+        mass[e] = 1.0
+        coarse[e] = prior_coarse[variant[e]]
+    observe_rows(device, clock, raster, coarse, agent, p, obs, rows)

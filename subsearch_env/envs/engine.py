@@ -31,8 +31,7 @@ from .core import (
     buffer_table,
     discrete_actions,
     fill_coarse,
-    observe,
-    observe_one,
+    reset_rows,
     run_batch,
     run_one,
 )
@@ -170,17 +169,20 @@ class SearchEngine:
         self.particle_weights = self.belief.weights if self.particles else np.zeros((e, 1))
         self.points = self.belief.points_xy if self.particles else np.zeros((0, 2))
         self.index_start = self.belief.index_start if self.particles else np.zeros(1, np.int64)
-        prior_raster = (
+        # (V, n_x, n_y): each variant's cell masses at the start (one for a particle belief)
+        self.prior_cells = (
             rasterise(belief_prior(self.cloud_xy, self.belief_config, 1))
             if self.particles
             else self.priors
         )
-        self.prior_raster = prior_raster[0]
-        self.raster = np.repeat(prior_raster, e, axis=0) if self.particles else self.belief.weights
-        self.prior_coarse = np.zeros((len(prior_raster), n_c, n_c))
-        for v in range(len(prior_raster)):
-            fill_coarse(prior_raster, self.block_x, self.block_y, v, 0, self.grid.n_x - 1, 0,
-                        self.grid.n_y - 1, self.prior_coarse)  # fmt: skip
+        self.raster = (
+            np.repeat(self.prior_cells, e, axis=0) if self.particles else self.belief.weights
+        )
+        self.prior_coarse = np.zeros((len(self.prior_cells), n_c, n_c))
+        for v in range(len(self.prior_cells)):
+            fill_coarse(self.prior_cells, self.block_x, self.block_y, v, 0, self.grid.n_x - 1,
+                        0, self.grid.n_y - 1, self.prior_coarse)  # fmt: skip
+        self.prior_particles = self.belief.prior if self.particles else np.zeros(1)
         self.coarse = np.repeat(self.prior_coarse[:1], e, axis=0)
         self.variant = np.zeros(e, dtype=np.int64)
         self.state = EnvState.empty(e, self.n_agents, n_targets)
@@ -207,7 +209,7 @@ class SearchEngine:
         # One episode runs serially: a parallel region would leave a worker spinning on the
         # other core for milliseconds after each call, and numba's OpenMP layer kills a forked
         # worker process (an AsyncVectorEnv's) that runs one after its parent has.
-        self._kernel, self._observe = (run_one, observe_one) if e == 1 else (run_batch, observe)
+        self._kernel = run_one if e == 1 else run_batch
         st = self.state
         # Every buffer the step edits lives as long as the engine, edited in place: the step
         # reaches them through a table of their addresses, which this tuple keeps valid.
@@ -263,25 +265,8 @@ class SearchEngine:
             else:
                 s.targets[i] = cloud[rng.choice(cloud.shape[0], self.n_targets, replace=False)]
             s.key[i] = np.uint64(rng.integers(0, 2**63))
-        s.device[rows] = 0.0  # at the host ship, the origin of the frame
-        s.on_station[rows] = False
-        s.clock[rows] = 0.0
-        s.clock[rows, 0] = self.start_s
-        s.clock[rows, 4] = self.start_s  # billed with the first step
-        s.found[rows] = False
-        s.found_at_s[rows] = np.inf
-        s.steps[rows] = 0
-        s.done[rows] = False
-        if self.particles:
-            self.belief.weights[rows] = self.belief.prior
-            self.raster[rows] = self.prior_raster
-        else:
-            self.belief.weights[rows] = self.priors[self.variant[rows]]
-        self.belief.mass[rows] = 1.0
-        self.coarse[rows] = self.prior_coarse[self.variant[rows]]
-        self._observe(
-            s.device, s.clock, self.raster, self.coarse, self.agent, self.params, self._obs
-        )
+        reset_rows(self._table, self.params, rows, self.start_s, self.prior_particles,
+                   self.prior_cells, self.prior_coarse, self.variant)  # fmt: skip
         return self._obs.copy()
 
     def commands(self, actions: np.ndarray) -> np.ndarray:
@@ -350,6 +335,7 @@ class SearchEngine:
         SB3 ``VecEnv`` hands on); written out key by key, a dict display being twice as fast
         as ``dict(zip(...))`` at 64 episodes a step."""
         s = self.state
+        targets_found = s.found.sum(axis=1)
         return [
             {
                 "elapsed_s": elapsed,
@@ -364,8 +350,8 @@ class SearchEngine:
             }
             for elapsed, found, targets_found, pos, cost, swept, time_part, cost_part,
             shaping_part in zip(
-                s.clock[:, 0].tolist(), s.found.all(axis=1).tolist(),
-                s.found.sum(axis=1).tolist(), s.clock[:, 1].tolist(), s.clock[:, 2].tolist(),
+                s.clock[:, 0].tolist(), (targets_found == self.n_targets).tolist(),
+                targets_found.tolist(), s.clock[:, 1].tolist(), s.clock[:, 2].tolist(),
                 s.clock[:, 3].tolist(), self.reward_parts[:, 0].tolist(),
                 self.reward_parts[:, 1].tolist(), self.reward_parts[:, 2].tolist(),
             )

@@ -62,28 +62,30 @@ class EngineVecEnv(VecEnv):
         self._actions = actions
 
     def step_wait(self) -> VecEnvStepReturn:
+        engine, agents = self.engine, self.n_agents
         actions = np.asarray(self._actions)
-        result = self.engine.step(
-            actions.reshape((self.n_episodes, self.n_agents) + actions.shape[1:])
-        )
-        ended = result.terminated | result.truncated
+        engine.advance(actions.reshape((self.n_episodes, agents) + actions.shape[1:]))
+        # the step's outputs are read from the engine's buffers, copied once each
+        ended = engine._terminated | engine._truncated
         # One dict per episode from whole columns, then a copy per slot (a slot's dict is its
         # own: wrappers add keys): E A dicts of numpy scalars would cost more than the step.
-        infos = self.engine.info_rows()
-        if self.n_agents > 1:
-            infos = [dict(row) for row in infos for _ in range(self.n_agents)]
-        obs = result.obs.reshape(self.num_envs, -1)
-        done = np.repeat(ended, self.n_agents)
-        if ended.any():
-            for slot in np.flatnonzero(done):
-                e = slot // self.n_agents
-                infos[slot]["terminal_observation"] = obs[slot].copy()
-                infos[slot]["TimeLimit.truncated"] = bool(
-                    result.truncated[e] and not result.terminated[e]
-                )
-            obs = self._reset_rows(ended)
-        reward = np.repeat(result.reward, self.n_agents).astype(np.float32)
-        return obs, reward, done, infos
+        infos = engine.info_rows()
+        reward = engine._reward.astype(np.float32)
+        if agents > 1:
+            infos = [dict(row) for row in infos for _ in range(agents)]
+            reward, done = np.repeat(reward, agents), np.repeat(ended, agents)
+        else:
+            done = ended
+        if not ended.any():
+            return engine._obs.reshape(self.num_envs, -1).copy(), reward, done, infos
+        obs = engine._obs.reshape(self.num_envs, -1)  # the ended episodes' last observations
+        for slot in np.flatnonzero(done):
+            e = slot // agents
+            infos[slot]["terminal_observation"] = obs[slot].copy()
+            infos[slot]["TimeLimit.truncated"] = bool(
+                engine._truncated[e] and not engine._terminated[e]
+            )
+        return self._reset_rows(ended), reward, done, infos
 
     def close(self) -> None:
         pass
