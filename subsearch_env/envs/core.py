@@ -23,6 +23,7 @@ from collections.abc import Sequence
 
 import numba
 import numpy as np
+from llvmlite import ir
 from numba import types as nb_types
 from numba.core import cgutils
 from numba.extending import intrinsic
@@ -144,6 +145,63 @@ def _leg(
     return x, y, x1, y1, mean_heading
 
 
+def _prefetcher(write: int):  # noqa: ANN202
+    """An intrinsic (array, offset): ask the cache for the line of element ``offset`` of the
+    array's data (C order), to read (``write`` 0) or to write (1)."""
+
+    @intrinsic
+    def prefetch(typingctx, array, offset):  # noqa: ANN001, ANN202 - numba's protocol
+        def codegen(context, builder, signature, args):  # noqa: ANN001, ANN202
+            data = context.make_array(signature.args[0])(context, builder, args[0]).data
+            address = builder.bitcast(builder.gep(data, [args[1]]), cgutils.voidptr_t)
+            i32 = ir.IntType(32)
+            function = cgutils.get_or_insert_function(
+                builder.module,
+                ir.FunctionType(ir.VoidType(), [cgutils.voidptr_t, i32, i32, i32]),
+                "llvm.prefetch.p0",
+            )
+            builder.call(function, [address, i32(write), i32(3), i32(1)])
+            return context.get_dummy_value()
+
+        return nb_types.void(array, nb_types.intp), codegen
+
+    return prefetch
+
+
+_prefetch_read, _prefetch_write = _prefetcher(0), _prefetcher(1)
+
+
+@numba.njit(cache=True, inline="always")
+def _prefetch_episode(
+    e: int, device: np.ndarray, raster: np.ndarray, coarse: np.ndarray, obs: np.ndarray,
+    particle_weights: np.ndarray, index_start: np.ndarray, p: KernelParams,
+) -> None:  # fmt: skip
+    """Hint the caches with what episode ``e``'s step will touch first, so that the memory
+    latency of the next episode overlaps the arithmetic of this one."""
+    n_x, n_y = raster.shape[1], raster.shape[2]
+    for k in range(0, coarse.shape[1] * coarse.shape[2], 8):
+        _prefetch_read(coarse, e * coarse.shape[1] * coarse.shape[2] + k)
+    for k in range(0, obs.shape[1] * obs.shape[2], 16):
+        _prefetch_write(obs, e * obs.shape[1] * obs.shape[2] + k)
+    w = p.window_cells
+    ci = int(math.floor((device[e, 0, 0] - p.grid_x0_m) / p.cell_m))
+    cj = int(math.floor((device[e, 0, 1] - p.grid_y0_m) / p.cell_m))
+    for di in range(-(w // 2), w // 2 + 1):
+        i = ci + di
+        if 0 <= i < n_x:
+            j0, j1 = max(cj - w // 2, 0), min(cj + w // 2, n_y - 1)
+            if j0 <= j1:
+                _prefetch_write(raster, (e * n_x + i) * n_y + j0)
+                _prefetch_write(raster, (e * n_x + i) * n_y + j1)
+    if p.particles:
+        cells = p.index_split * p.index_split
+        for i in range(max(ci - 1, 0), min(ci + 1, n_x - 1) + 1):
+            for j in range(max(cj - 1, 0), min(cj + 1, n_y - 1) + 1):
+                c = i * n_y + j
+                for n in range(index_start[c * cells], index_start[(c + 1) * cells], 8):
+                    _prefetch_write(particle_weights, e * particle_weights.shape[1] + n)
+
+
 @numba.njit(cache=True, inline="always")
 def _sensor(agent: np.ndarray, a: int) -> SensorKernel:
     return SensorKernel(int(agent[a, _MODEL]), agent[a, _REACH], agent[a, _PD], agent[a, _HAZARD])
@@ -229,6 +287,8 @@ def step_batch(
     runs = np.empty((n_episodes, n_agents, 5))
     run_states = np.empty((n_episodes, n_agents), dtype=np.int8)
     for e in numba.prange(n_episodes):
+        if e + 1 < n_episodes:
+            _prefetch_episode(e + 1, device, raster, coarse, obs, particle_weights, index_start, p)
         terminated[e] = False
         truncated[e] = False
         if done[e]:
