@@ -349,7 +349,7 @@ def test_a_reset_puts_back_every_buffer_a_search_changed(belief) -> None:
     used.state.device[:, 0, :2] = used.cloud_xy[:3]  # searching: the belief changes
     rng = np.random.default_rng(0)
     for _ in range(30):
-        used.step(rng.uniform(-1, 1, (3, 1, 2)))
+        used.advance(rng.uniform(-1, 1, (3, 1, 2)))
     kept = [buffer.copy() for buffer in used._buffers]
     mask = np.array([True, False, True])
     obs = used.reset(mask, rngs())

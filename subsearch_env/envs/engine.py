@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -38,17 +37,7 @@ from .core import (
 from .generator import scenario_bank, scenario_variants
 from .types import EnvConfig, EnvState, KernelParams
 
-__all__ = ["SearchEngine", "StepResult"]
-
-
-@dataclass(frozen=True, eq=False)
-class StepResult:
-    """What one batched step returns, per episode (the reward is the team's)."""
-
-    obs: np.ndarray  # (E, A, D) float32
-    reward: np.ndarray  # (E,)
-    terminated: np.ndarray  # (E,) bool: every target detected
-    truncated: np.ndarray  # (E,) bool: life support ran out, or every device is spent
+__all__ = ["SearchEngine"]
 
 
 class SearchEngine:
@@ -308,12 +297,6 @@ class SearchEngine:
     def command_buffer(self) -> np.ndarray:
         """The (E, A, 2) float64 array the step reads its velocity commands from."""
         return self._commands
-
-    def step(self, actions: np.ndarray) -> StepResult:
-        self.advance(actions)
-        return StepResult(
-            self._obs.copy(), self._reward.copy(), self._terminated.copy(), self._truncated.copy()
-        )
 
     def info(self, rows: np.ndarray | slice = slice(None)) -> dict[str, np.ndarray]:
         """Per-episode figures, arrays over ``rows``."""

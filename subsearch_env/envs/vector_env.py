@@ -77,13 +77,19 @@ class SubSearchVectorEnv(VectorEnv):
         restart = self._needs_reset.copy()
         if self.config.action_type == "discrete":
             actions = np.where(restart, 8, np.asarray(actions))
-        result = self.engine.step(_one_device(actions))
-        obs, reward = result.obs[:, 0], result.reward
-        terminated, truncated = result.terminated, result.truncated
+        engine = self.engine
+        engine.advance(_one_device(actions))
+        reward = engine._reward.copy()
+        terminated, truncated = engine._terminated.copy(), engine._truncated.copy()
+        # One copy of the observations a step, the reset's where episodes restart: at 1,024
+        # envs a copy is ~1 MB, which malloc may map afresh page by page, and two made the
+        # searching benchmark ~1.35x slower.
         if restart.any():
             obs = self._reset_rows(restart)
             reward[restart] = 0.0
             terminated[restart] = False
             truncated[restart] = False
+        else:
+            obs = engine._obs[:, 0].copy()
         self._needs_reset = terminated | truncated
-        return obs, reward, terminated, truncated, self.engine.info()
+        return obs, reward, terminated, truncated, engine.info()
