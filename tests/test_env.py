@@ -97,6 +97,23 @@ def test_vector_env_equals_single_envs() -> None:
             assert (vterm[i], vtrunc[i]) == (terminated, truncated)
 
 
+def test_a_vector_step_returns_arrays_the_next_steps_leave_alone() -> None:
+    # The step hands out copies of the engine's buffers, with episodes restarting or not.
+    vec = SubSearchVectorEnv(num_envs=3, decision_interval_s=3600.0, **FAST)
+    vec.reset(seed=0)
+    rng = np.random.default_rng(0)
+    returned, snapshots, restarted = [], [], False
+    for _ in range(40):
+        out = vec.step(rng.uniform(-1, 1, (3, 2)))[:4]
+        restarted |= bool(len(returned) and (returned[-1][2] | returned[-1][3]).any())
+        returned.append(out)
+        snapshots.append([a.copy() for a in out])
+    assert restarted
+    for out, snapshot in zip(returned, snapshots):
+        for a, b in zip(out, snapshot):
+            np.testing.assert_array_equal(a, b)
+
+
 def test_forked_workers_of_an_async_vector_env_run_after_a_parallel_parent() -> None:
     # numba's OpenMP layer kills a forked child that runs a parallel kernel once its parent
     # has (Gymnasium's AsyncVectorEnv forks on Linux): a single env's kernels are serial.
