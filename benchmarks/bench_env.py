@@ -1,6 +1,10 @@
 """SubSearch-v0 speed: single-env steps/s, vector-env device-steps/s, reset cost, memory.
 
 python benchmarks/bench_env.py [--steps 20000] [--num-envs 1024]
+
+Also times Gymnasium's CartPole-v1 (unwrapped, random actions) the same way as the single env:
+issue 4 sets its targets on machines where CartPole runs at about 80,000 steps/s, and the
+shared machines change from one day to the next, so each run carries its own yardstick.
 """
 
 from __future__ import annotations
@@ -55,6 +59,10 @@ def main() -> None:
     rng = np.random.default_rng(0)
     actions = rng.uniform(-1, 1, (1000, 2)).astype(np.float32)
 
+    cartpole = gym.make("CartPole-v1").unwrapped
+    cartpole_actions = np.random.default_rng(1).integers(2, size=1000)  # leaves rng's draws
+    cartpole_rates = [_single(cartpole, args.steps, cartpole_actions) for _ in range(args.repeats)]
+
     raw = SubSearchEnv()
     made = gym.make("SubSearch-v0")
     _single(raw, 200, actions)  # compile / load the cached kernels
@@ -84,6 +92,7 @@ def main() -> None:
     print(
         json.dumps(
             {
+                "cartpole_steps_per_s_median": round(statistics.median(cartpole_rates)),
                 "single_env_steps_per_s_unwrapped_median": round(statistics.median(raw_rates)),
                 "single_env_steps_per_s_gym_make_median": round(statistics.median(made_rates)),
                 "single_env_cpu_s_per_wall_s": round(cpu_per_wall, 2),

@@ -165,6 +165,27 @@ def test_detection_ends_the_episode_and_rewards_are_time_plus_cost() -> None:
     assert total == pytest.approx(-hours - weight * info["cost_usd"] / 1000.0, rel=1e-9)
 
 
+def test_an_episode_starts_at_the_host_ship_and_its_first_step_bills_the_deployment() -> None:
+    # The clock starts when the device is on station; the launch and descent before it are
+    # search time too, billed with the first decision.
+    env = SubSearchEnv(**FAST)
+    _, info = env.reset(seed=0)
+    engine = env.engine
+    deployment_s = engine.deployment_s[0]
+    assert deployment_s > 0.0
+    np.testing.assert_array_equal(engine.state.device[0], 0.0)  # at the ship, at rest
+    assert info["elapsed_s"] == deployment_s
+    assert info["probability_of_success"] == info["cost_usd"] == info["area_swept_m2"] == 0.0
+    _, reward, *_, info = env.step(np.zeros(2, dtype=np.float32))  # hold: no look, no find
+    billed_h = (deployment_s + env.config.decision_interval_s) / 3600.0
+    cost_usd = engine.device_specs[0].hourly_cost_usd * billed_h
+    assert info["elapsed_s"] == pytest.approx(3600.0 * billed_h)
+    assert info["reward_time"] == pytest.approx(-billed_h)
+    assert info["cost_usd"] == pytest.approx(cost_usd)
+    weight = env.config.reward.cost_weight_per_kusd
+    assert reward == pytest.approx(-billed_h - weight * cost_usd / 1000.0)
+
+
 def test_potential_based_shaping_sums_to_its_telescope() -> None:
     env = SubSearchEnv(reward={"shaping_scale": 10.0, "shaping_gamma": 1.0}, **FAST)
     env.reset(seed=1)
@@ -390,7 +411,7 @@ def test_each_observation_equals_a_full_fill_of_the_state_the_step_leaves(belief
     env = SubSearchEnv(belief={"kind": belief}, **FAST)
     engine = env.unwrapped.engine
     rng = np.random.default_rng(1)
-    fill = np.zeros_like(engine._obs)
+    fill = np.zeros_like(engine.obs)
     for episode in range(2):
         env.reset(seed=episode)
         for k in range(80):

@@ -153,7 +153,7 @@ def test_each_device_observes_the_team_map_and_its_own_window() -> None:
     )
     s.device[0, :, 0] = grid.origin_x_m + (cells[:, 0] + 0.5) * cell
     s.device[0, :, 1] = grid.origin_y_m + (cells[:, 1] + 0.5) * cell
-    observe_rows(s.device, s.clock, engine.raster, engine.coarse, engine.agent, p, engine._obs,
+    observe_rows(s.device, s.clock, engine.raster, engine.coarse, engine.agent, p, engine.obs,
                  np.arange(engine.n_episodes))  # fmt: skip
 
     top = engine.coarse[0].max()
@@ -163,14 +163,14 @@ def test_each_device_observes_the_team_map_and_its_own_window() -> None:
     padded[pad:-pad, pad:-pad] = np.minimum(engine.raster[0] * cell_scale, 1.0)
     start = N_FEATURES + n_c * n_c
     for a, (i, j) in enumerate(cells):
-        row = engine._obs[0, a]
+        row = engine.obs[0, a]
         np.testing.assert_allclose(
             row[N_FEATURES:start], (engine.coarse[0] / top).ravel(), rtol=1e-6
         )
         i0, j0 = i - w // 2 + pad, j - w // 2 + pad
         window = padded[i0 : i0 + w, j0 : j0 + w]
         np.testing.assert_allclose(row[start : start + w * w], window.ravel(), rtol=1e-6)
-    windows = engine._obs[0, :, start : start + w * w]
+    windows = engine.obs[0, :, start : start + w * w]
     assert (windows[:3] > 0).any(axis=1).all() and (windows[1:3] == 0).any(axis=1).all()
     assert (windows[3] == 0).all() and (windows == 1.0).any()  # clipped somewhere
 
@@ -399,7 +399,7 @@ def test_each_fleet_observation_equals_a_full_fill_of_the_state_the_step_leaves(
     env = multi_search_v0.parallel_env(devices=("rov", "auv"), cloud_particles=2000)
     engine = env.engine
     rng = np.random.default_rng(2)
-    fill = np.zeros_like(engine._obs)
+    fill = np.zeros_like(engine.obs)
     env.reset(seed=0)
     engine.state.device[0, 1, :2] = engine.cloud_xy[0]  # the AUV searches, the ROV transits
     for _ in range(60):

@@ -189,11 +189,13 @@ class SearchEngine:
             self.single_action_space: spaces.Space = spaces.Discrete(9)
         else:
             self.single_action_space = spaces.Box(-1.0, 1.0, (2,), dtype=np.float32)
-        self._obs = np.zeros((e, self.n_agents, n_obs), dtype=np.float32)  # the kernel's out
-        self._reward = np.zeros(e)
+        # The step's outputs, rewritten in place by each step and reset: the adapters read them
+        # and copy what they hand on, once.
+        self.obs = np.zeros((e, self.n_agents, n_obs), dtype=np.float32)
+        self.reward = np.zeros(e)
         self.reward_parts = np.zeros((e, 3))
-        self._terminated = np.zeros(e, dtype=np.bool_)
-        self._truncated = np.zeros(e, dtype=np.bool_)
+        self.terminated = np.zeros(e, dtype=np.bool_)
+        self.truncated = np.zeros(e, dtype=np.bool_)
         self._commands = np.zeros((e, self.n_agents, 2))
         # One episode runs serially: a parallel region would leave a worker spinning on the
         # other core for milliseconds after each call, and numba's OpenMP layer kills a forked
@@ -206,8 +208,8 @@ class SearchEngine:
             self._commands, st.device, st.on_station, st.clock, st.targets, st.found,
             st.found_at_s, st.key, st.steps, st.done, self.grid_weights, self.particle_weights,
             self.belief.mass, self.points, self.index_start, self.raster, self.coarse,
-            self.block_x, self.block_y, self.agent, self._obs, self._reward, self.reward_parts,
-            self._terminated, self._truncated,
+            self.block_x, self.block_y, self.agent, self.obs, self.reward, self.reward_parts,
+            self.terminated, self.truncated,
         )  # fmt: skip
         self._table = buffer_table(self._buffers)
         self._step = self._dispatch_once
@@ -256,7 +258,7 @@ class SearchEngine:
             s.key[i] = np.uint64(rng.integers(0, 2**63))
         reset_rows(self._table, self.params, rows, self.start_s, self.prior_particles,
                    self.prior_cells, self.prior_coarse, self.variant)  # fmt: skip
-        return self._obs.copy()
+        return self.obs.copy()
 
     def commands(self, actions: np.ndarray) -> np.ndarray:
         """Actions, (E, A, 2) or (E, A) discrete, as velocity commands (E, A, 2) of float64, in

@@ -187,7 +187,7 @@ class MultiSearchEnv(Rendered, ParallelEnv):
         self._all = np.ones(1, dtype=bool)
         # episode 0's rows of the engine's buffers, which live as long as it: views made once
         st = engine.state
-        self._obs_row, self._parts_row = engine._obs[0], engine.reward_parts[0]
+        self._obs_row, self._parts_row = engine.obs[0], engine.reward_parts[0]
         self._clock_row = st.clock[0]
         self._found_row, self._found_at_row = st.found[0], st.found_at_s[0]
         self._np_random: np.random.Generator | None = None
@@ -238,9 +238,9 @@ class MultiSearchEnv(Rendered, ParallelEnv):
         if self.render_mode is not None:
             self._tracks.append(engine.state.device[0, :, :2].copy())
         rows = self._obs_row.copy()
-        reward = engine._reward.item(0)
-        terminated = engine._terminated.item(0)
-        truncated = engine._truncated.item(0)
+        reward = engine.reward.item(0)
+        terminated = engine.terminated.item(0)
+        truncated = engine.truncated.item(0)
         clock = self._clock_row.tolist()
         elapsed_s = clock[0]
         index, leaves_at_s = self._index, self._leaves_at_s

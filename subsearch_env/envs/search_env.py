@@ -113,10 +113,10 @@ class SubSearchEnv(Rendered, gym.Env):
         if self.render_mode is not None:
             self._track.append(tuple(engine.state.device[0, 0, :2]))
         return (
-            engine._obs[0, 0].copy(),
-            engine._reward.item(0),
-            engine._terminated.item(0),
-            engine._truncated.item(0),
+            engine.obs[0, 0].copy(),
+            engine.reward.item(0),
+            engine.terminated.item(0),
+            engine.truncated.item(0),
             self._info(),
         )
 
