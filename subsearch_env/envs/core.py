@@ -183,16 +183,15 @@ def _prefetch_episode(
         _prefetch_read(coarse, e * coarse.shape[1] * coarse.shape[2] + k)
     for k in range(0, obs.shape[1] * obs.shape[2], 16):
         _prefetch_write(obs, e * obs.shape[1] * obs.shape[2] + k)
-    w = p.window_cells
+    # around the first device only: a hint need not cover a fleet
+    half = p.window_cells // 2
     ci = int(math.floor((device[e, 0, 0] - p.grid_x0_m) / p.cell_m))
     cj = int(math.floor((device[e, 0, 1] - p.grid_y0_m) / p.cell_m))
-    for di in range(-(w // 2), w // 2 + 1):
-        i = ci + di
-        if 0 <= i < n_x:
-            j0, j1 = max(cj - w // 2, 0), min(cj + w // 2, n_y - 1)
-            if j0 <= j1:
-                _prefetch_write(raster, (e * n_x + i) * n_y + j0)
-                _prefetch_write(raster, (e * n_x + i) * n_y + j1)
+    j0, j1 = max(cj - half, 0), min(cj + half, n_y - 1)
+    if j0 <= j1:
+        for i in range(max(ci - half, 0), min(ci + half, n_x - 1) + 1):
+            _prefetch_write(raster, (e * n_x + i) * n_y + j0)
+            _prefetch_write(raster, (e * n_x + i) * n_y + j1)
     if p.particles:
         cells = p.index_split * p.index_split
         for i in range(max(ci - 1, 0), min(ci + 1, n_x - 1) + 1):
