@@ -16,6 +16,8 @@ from gymnasium import spaces
 from stable_baselines3.common.policies import ActorCriticPolicy
 from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 
+from subsearch_env.envs.types import Own
+
 __all__ = ["AT_WAYPOINT", "CommandActions", "CommandPolicy", "waypoint_commands"]
 
 AT_WAYPOINT = 1e-6  # grid half-extents
@@ -24,11 +26,11 @@ AT_WAYPOINT = 1e-6  # grid half-extents
 def waypoint_commands(obs: np.ndarray, waypoints: np.ndarray) -> np.ndarray:
     """Velocity commands (N, 2) of unit norm toward ``waypoints`` (N, 2), from ``obs`` (N, D).
 
-    Both positions are in the observation's frame (features 0 and 1: grid half-extents from
+    Both positions are in the observation's frame (``Own.X``, ``Own.Y``: grid half-extents from
     the belief grid's centre); a device already at its waypoint (within ``AT_WAYPOINT``, a few
     millimetres: the float32 observation's resolution) holds (zero command).
     """
-    offset = np.asarray(waypoints, dtype=np.float64) - obs[:, :2]
+    offset = np.asarray(waypoints, dtype=np.float64) - obs[:, Own.X : Own.Y + 1]
     norm = np.linalg.norm(offset, axis=1, keepdims=True)
     return np.divide(offset, norm, out=np.zeros_like(offset), where=norm > AT_WAYPOINT).astype(
         np.float32

@@ -22,6 +22,7 @@ from gymnasium import spaces
 from stable_baselines3.common.vec_env import VecEnv
 
 from baselines.base import SearchSetup
+from subsearch_env.envs.types import Own
 
 from .actions import CommandActions, CommandPolicy, waypoint_commands
 
@@ -58,8 +59,8 @@ class CellGeometry:
 
     def _window_corner(self, obs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The fine cell (i, j) of each device's window's first cell, as the kernel cuts it."""
-        x = self.centre_x_m + self.half_extent_m * obs[:, 0].astype(np.float64)
-        y = self.centre_y_m + self.half_extent_m * obs[:, 1].astype(np.float64)
+        x = self.centre_x_m + self.half_extent_m * obs[:, Own.X].astype(np.float64)
+        y = self.centre_y_m + self.half_extent_m * obs[:, Own.Y].astype(np.float64)
         half = self.window_cells // 2
         i = np.floor((x - self.origin_x_m) / self.cell_m).astype(np.int64) - half
         j = np.floor((y - self.origin_y_m) / self.cell_m).astype(np.int64) - half

@@ -23,8 +23,8 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import ndimage
 
 from subsearch_env.config import ConfigError
-from subsearch_env.envs.core import N_FEATURES
 from subsearch_env.envs.engine import SearchEngine
+from subsearch_env.envs.types import Budget, ObsLayout, Own
 from subsearch_env.search.belief import GridSpec
 from subsearch_env.search.devices import DeviceSpec
 
@@ -57,7 +57,7 @@ class SearchSetup:
     half_extent_m: float  # the observation's unit of position
     block_x: NDArray[np.int64]  # (C + 1,) first fine row of each coarse block of the obs map
     block_y: NDArray[np.int64]  # (C + 1,) first fine column of each coarse block
-    window_cells: int  # w of the obs's w x w window
+    layout: ObsLayout  # where the parts of the device's own observation lie (no teammates)
     # (V, n_x, n_y): each variant's prior when a randomised scenario draws one per episode
     # (and shows it in the observation); ``prior`` is then their mixture. None: just ``prior``.
     variant_priors: NDArray[np.float64] | None = None
@@ -82,11 +82,15 @@ class SearchSetup:
 
     @property
     def coarse_cells(self) -> int:
-        return self.block_x.size - 1
+        return self.layout.coarse_cells
+
+    @property
+    def window_cells(self) -> int:
+        return self.layout.window_cells
 
     @property
     def obs_size(self) -> int:
-        return N_FEATURES + self.coarse_cells**2 + self.window_cells**2
+        return self.layout.size
 
     @functools.cached_property
     def most_probable_xy(self) -> NDArray[np.float64]:
@@ -116,8 +120,10 @@ class SearchSetup:
 
     def decode(self, obs: NDArray) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """Device positions (E, 2) in metres and headings (E,) in radians from obs (E, D)."""
-        xy = self.grid_centre_xy + self.half_extent_m * obs[:, :2].astype(np.float64)
-        return xy, np.arctan2(obs[:, 2], obs[:, 3]).astype(np.float64)
+        xy = self.grid_centre_xy + self.half_extent_m * obs[:, Own.X : Own.Y + 1].astype(
+            np.float64
+        )
+        return xy, np.arctan2(obs[:, Own.SIN_HEADING], obs[:, Own.COS_HEADING]).astype(np.float64)
 
 
 def search_setup(env_or_engine: Any, agent: int | None = None) -> SearchSetup:
@@ -157,12 +163,16 @@ def search_setup(env_or_engine: Any, agent: int | None = None) -> SearchSetup:
         prior=variant_priors.mean(axis=0),
         device=device,
         deployment_s=deployment_s,
-        horizon_s=min(engine.params.horizon_s, deployment_s + device.endurance_s),
+        # the latest any of its scenes' clocks can reach
+        horizon_s=min(
+            float(engine.params.budget[:, Budget.HORIZON_S].max()),
+            deployment_s + device.endurance_s,
+        ),
         decision_interval_s=engine.config.decision_interval_s,
-        half_extent_m=engine.params.half_extent_m,
-        block_x=engine.block_x.copy(),
-        block_y=engine.block_y.copy(),
-        window_cells=engine.config.observation.window_cells,
+        half_extent_m=engine.half_extent_m,
+        block_x=engine.params.block_x.copy(),
+        block_y=engine.params.block_y.copy(),
+        layout=ObsLayout.of(engine.layout.coarse_cells, engine.layout.window_cells),
         variant_priors=variant_priors if len(variant_priors) > 1 else None,
     )
 

@@ -23,8 +23,6 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from subsearch_env.envs.core import N_FEATURES
-
 from .base import BaselinePolicy, SearchSetup, steer
 
 __all__ = ["GreedyBelief"]
@@ -53,8 +51,8 @@ class GreedyBelief(BaselinePolicy):
         """The fine-grid belief (E, n_x, n_y) the observation shows, relative to its top block."""
         s = self.setup
         n, c, w = obs.shape[0], s.coarse_cells, s.window_cells
-        coarse = obs[:, N_FEATURES : N_FEATURES + c * c].reshape(n, c, c).astype(np.float64)
-        window = obs[:, N_FEATURES + c * c :].reshape(n, w, w) / self._cells_per_block
+        coarse = obs[:, s.layout.coarse].reshape(n, c, c).astype(np.float64)
+        window = obs[:, s.layout.window].reshape(n, w, w) / self._cells_per_block
         # the window's cells as the observation cuts them: centred on the device's cell
         corner = np.floor((xy - self._origin) / s.grid.cell_m).astype(np.int64) - w // 2
         rows = corner[:, 0, None, None] + np.arange(w)[None, :, None]

@@ -20,6 +20,7 @@ import numpy as np
 
 import subsearch_env  # noqa: F401 - registers the envs
 from subsearch_env.envs import SubSearchEnv, SubSearchVectorEnv
+from subsearch_env.envs.types import Clock
 
 
 def _single(env: gym.Env, steps: int, actions: np.ndarray) -> float:
@@ -42,7 +43,7 @@ def vector_rate(
         engine = venv.engine
         picks = rng.integers(engine.cloud_xy.shape[0], size=venv.num_envs)
         engine.state.device[:, 0, :2] = engine.cloud_xy[picks]
-        engine.state.clock[:, 0] = engine.start_s + 1.0
+        engine.state.clock[:, Clock.ELAPSED_S] = engine.start_s + 1.0
     venv.step(actions)
     start = time.perf_counter()
     for _ in range(30):

@@ -13,7 +13,8 @@ from gymnasium.utils.env_checker import check_env
 import subsearch_env  # noqa: F401 - registers the envs
 from subsearch_env import ConfigError
 from subsearch_env.envs import SubSearchEnv, SubSearchVecEnvSB3, SubSearchVectorEnv
-from subsearch_env.search.belief import rasterise
+from subsearch_env.envs.types import Clock, EnvState
+from subsearch_env.search.belief import ParticleBelief, rasterise
 
 FAST = {"cloud_particles": 2000}
 
@@ -223,7 +224,8 @@ def test_the_sb3_adapter_infos_are_the_engine_info_of_each_episode() -> None:
             continue
         columns = vec.engine.info()
         for e, info in enumerate(infos):
-            expected = {k: v[e].item() for k, v in columns.items()}
+            expected = {k: v[e].item() for k, v in columns.items() if k != "found_at_s"}
+            expected["found_at_s"] = tuple(columns["found_at_s"][e].tolist())
             assert info == expected
             assert [type(v) for v in info.values()] == [type(v) for v in expected.values()]
 
@@ -241,16 +243,19 @@ def test_the_particle_raster_the_step_keeps_is_the_belief_summed_again() -> None
     env.reset(seed=3)
     engine = env.unwrapped.engine
     engine.state.device[0, 0, :2] = engine.cloud_xy[0]  # search, not transit
-    engine.state.clock[0, 0] = engine.start_s + 1.0
+    engine.state.clock[0, Clock.ELAPSED_S] = engine.start_s + 1.0
     rng = np.random.default_rng(0)
     for _ in range(60):
         _, _, terminated, truncated, _ = env.step(rng.uniform(-1, 1, 2))
         if terminated or truncated:
             break
-    assert engine.belief.mass[0] < 1.0  # it did look at the cloud
-    np.testing.assert_allclose(
-        engine.raster[0] / engine.belief.mass[0], rasterise(engine.belief)[0], atol=1e-12
-    )
+    s, q = engine.state, engine.params
+    assert s.mass[0] < 1.0  # it did look at the cloud
+    belief = ParticleBelief(
+        engine.grid, engine.kernel_params.index_split, q.points[0], q.index_start[0],
+        q.prior_particles[0], s.particle_weights, s.mass,
+    )  # fmt: skip
+    np.testing.assert_allclose(s.raster[0] / s.mass[0], rasterise(belief)[0], atol=1e-12)
 
 
 @pytest.mark.parametrize("devices", [("rov",), ("rov", "auv")])
@@ -272,12 +277,12 @@ def test_a_straight_run_looked_at_once_leaves_the_belief_of_a_look_per_leg(devic
         s = engine.state
         s.targets[:] = 1e6  # never found: both runs take every leg
         s.device[0, :, :2] = engine.cloud_xy[0]
-        s.clock[0, 0] = engine.deployment_s.max()
+        s.clock[0, Clock.ELAPSED_S] = engine.deployment_s.max()
         for command in commands:
             for _ in range(repeats):
                 engine.advance(command[None])
-        assert engine.belief.mass[0] < 0.9  # it searched the cloud
-        results.append((engine.belief.weights.copy(), s.clock[0, 1], s.device.copy()))
+        assert s.mass[0] < 0.9  # it searched the cloud
+        results.append((s.particle_weights.copy(), s.clock[0, Clock.POS], s.device.copy()))
     (w_run, pos_run, device_run), (w_leg, pos_leg, device_leg) = results
     np.testing.assert_array_equal(device_run, device_leg)
     np.testing.assert_array_equal(w_run, w_leg)
@@ -358,9 +363,9 @@ def test_randomised_scenario_draws_a_variant_per_episode() -> None:
     seen = set()
     for seed in range(12):
         env.reset(seed=seed)
-        v = int(engine.variant[0])
+        v = int(engine.state.scene[0])
         seen.add(v)
-        np.testing.assert_array_equal(engine.belief.weights[0], engine.priors[v])
+        np.testing.assert_array_equal(engine.state.raster[0], engine.priors[v])
         assert np.isclose(engine.priors[v].sum(), 1.0)
     assert len(seen) > 1  # episodes differ in their sea
     with pytest.raises(ConfigError, match="randomisation.current_speed_mps"):
@@ -373,7 +378,6 @@ def test_randomised_scenario_draws_a_variant_per_episode() -> None:
 def test_a_reset_puts_back_every_buffer_a_search_changed(belief) -> None:
     # The compiled reset: episodes reset after a search equal those of an engine that never
     # stepped, buffer for buffer; the episode not reset keeps its state.
-    from subsearch_env.envs.core import STEP_BUFFERS
     from subsearch_env.envs.engine import SearchEngine
     from subsearch_env.envs.search_env import make_config
 
@@ -388,17 +392,18 @@ def test_a_reset_puts_back_every_buffer_a_search_changed(belief) -> None:
     rng = np.random.default_rng(0)
     for _ in range(30):
         used.advance(rng.uniform(-1, 1, (3, 1, 2)))
-    kept = [buffer.copy() for buffer in used._buffers]
+    kept = used.state._replace(**{k: v.copy() for k, v in used.state._asdict().items()})
     mask = np.array([True, False, True])
     obs = used.reset(mask, rngs())
     np.testing.assert_array_equal(obs[mask], fresh.reset(np.ones(3, dtype=bool), rngs())[mask])
-    names = [name for name, *_ in STEP_BUFFERS]
-    weights = names.index("particle_weights" if belief == "particles" else "grid_weights")
-    assert not np.array_equal(kept[weights][1], fresh._buffers[weights][1])  # it had searched
-    outputs = {"actions", "reward", "reward_parts", "terminated", "truncated"}
-    for name, a, b, before in zip(names, used._buffers, fresh._buffers, kept):
-        if a.shape[0] != 3 or name in outputs:
-            continue  # shared by the episodes, or the step's own outputs
+    weights = "particle_weights" if belief == "particles" else "raster"
+    assert not np.array_equal(  # it had searched
+        getattr(kept, weights)[1], getattr(fresh.state, weights)[1]
+    )
+    outputs = {"commands", "reward", "reward_parts", "terminated", "truncated"}
+    for name, a, b, before in zip(EnvState._fields, used.state, fresh.state, kept, strict=True):
+        if name in outputs:
+            continue  # the step's own inputs and outputs
         np.testing.assert_array_equal(a[mask], b[mask], err_msg=name)
         np.testing.assert_array_equal(a[1], before[1], err_msg=name)
 
@@ -411,7 +416,7 @@ def test_each_observation_equals_a_full_fill_of_the_state_the_step_leaves(belief
     env = SubSearchEnv(belief={"kind": belief}, **FAST)
     engine = env.unwrapped.engine
     rng = np.random.default_rng(1)
-    fill = np.zeros_like(engine.obs)
+    fill = np.zeros_like(engine.state.obs)
     for episode in range(2):
         env.reset(seed=episode)
         for k in range(80):
@@ -419,42 +424,53 @@ def test_each_observation_equals_a_full_fill_of_the_state_the_step_leaves(belief
                 engine.state.device[0, 0, :2] = engine.cloud_xy[0]
             obs, _, terminated, truncated, _ = env.step(rng.uniform(-1, 1, 2))
             s = engine.state
-            observe_rows(s.device, s.clock, engine.raster, engine.coarse, engine.agent,
-                         engine.params, fill, np.arange(1))  # fmt: skip
+            observe_rows(s._replace(obs=fill), engine.params, engine.kernel_params, np.arange(1))
             np.testing.assert_array_equal(obs, fill[0, 0])
             if terminated or truncated:
                 break
-    assert engine.belief.mass[0] < 1.0  # some steps did change the belief
+    assert engine.state.mass[0] < 1.0  # some steps did change the belief
 
 
 def test_the_step_buffer_table_refuses_arrays_the_step_cannot_view() -> None:
     from subsearch_env.envs.core import buffer_table
 
-    buffers = list(SubSearchEnv(**FAST).engine._buffers)
-    buffer_table(buffers)
-    with pytest.raises(ValueError, match="24 arrays, the step takes 25"):
-        buffer_table(buffers[:-1])
-    wrong_type = buffers.copy()
-    wrong_type[1] = wrong_type[1].astype(np.float32)
+    engine = SubSearchEnv(**FAST).engine
+    state, params = engine.state, engine.params
+    buffer_table(state, params)
     with pytest.raises(ValueError, match="buffer device: must be a C-contiguous 3-d float64"):
-        buffer_table(wrong_type)
-    strided = buffers.copy()
-    strided[3] = np.zeros((1, 10))[:, ::2]
+        buffer_table(state._replace(device=state.device.astype(np.float32)), params)
+    strided = np.zeros((1, 10))[:, ::2]
     with pytest.raises(ValueError, match="buffer clock: must be a C-contiguous 2-d float64"):
-        buffer_table(strided)
+        buffer_table(state._replace(clock=strided), params)
+    with pytest.raises(ValueError, match="buffer agent: must be a C-contiguous 3-d float64"):
+        buffer_table(state, params._replace(agent=params.agent[0]))
 
 
 def test_the_step_views_each_buffer_as_the_array_the_engine_holds() -> None:
-    # run_batch and run_one see the engine's arrays through _step_buffers, written out by
-    # hand: each view must have its STEP_BUFFERS type and the array's own shape and memory.
+    # run_batch and run_one see the engine's arrays through views written out from the
+    # declarations: each must have its declared type and the array's own shape and memory.
     import numba
 
-    from subsearch_env.envs.core import STEP_BUFFERS, _step_buffers
+    from subsearch_env.envs.core import views
+    from subsearch_env.envs.types import EnvParams, array_specs
 
-    views = numba.njit(lambda table: _step_buffers(table))
+    view = numba.njit(lambda table: views(table))
     engine = SubSearchVecEnvSB3(2, **FAST).engine
-    for view, array, (name, dtype, ndim) in zip(
-        views(engine._table), engine._buffers, STEP_BUFFERS, strict=True
-    ):
-        assert (view.dtype, view.ndim, view.shape) == (dtype, ndim, array.shape), name
-        assert view.ctypes.data == array.ctypes.data, name
+    state_views, params_views = view(engine._table)
+    for table, viewed, held in ((EnvState, state_views, engine.state),
+                                (EnvParams, params_views, engine.params)):  # fmt: skip
+        for (name, spec), v, array in zip(array_specs(table).items(), viewed, held, strict=True):
+            assert (v.dtype, v.ndim, v.shape) == (spec.dtype, spec.ndim, array.shape), name
+            assert v.ctypes.data == array.ctypes.data, name
+
+
+def test_an_engine_pickles_and_steps_on_as_the_original() -> None:
+    engine = SubSearchVecEnvSB3(2, **FAST).engine
+    engine.reset(np.ones(2, dtype=bool), np.random.default_rng(0))
+    copy = pickle.loads(pickle.dumps(engine))
+    commands = np.random.default_rng(1).uniform(-1, 1, (20, 2, 1, 2))
+    for command in commands:
+        engine.advance(command)
+        copy.advance(command)
+    for name, a, b in zip(EnvState._fields, engine.state, copy.state, strict=True):
+        np.testing.assert_array_equal(a, b, err_msg=name)

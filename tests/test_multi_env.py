@@ -17,9 +17,10 @@ from baselines.multi import MULTI_BASELINES, evaluate_team, make_team
 from subsearch_env import ConfigError, multi_search_v0
 from subsearch_env.config import from_mapping, load_yaml
 from subsearch_env.envs import SubSearchEnv
-from subsearch_env.envs.core import N_FEATURES, fill_coarse, observe_rows
+from subsearch_env.envs.core import fill_coarse, observe_rows
 from subsearch_env.envs.multi_env import MultiSearchEnv
 from subsearch_env.envs.sb3 import MultiSearchVecEnvSB3
+from subsearch_env.envs.types import Agent, Device
 
 FAST = {"cloud_particles": 2000}
 QUICK = {**FAST, "decision_interval_s": 900.0}  # whole episodes in a few hundred steps
@@ -85,7 +86,7 @@ def test_spent_devices_leave_and_team_rewards_are_shared() -> None:
     env = multi_search_v0.parallel_env(**QUICK)  # rov 12 h, auv and sonar 48 h endurance
     env.reset(seed=11)
     env.engine.state.targets[0] = -1e5  # behind the ship: nobody finds it, all are spent
-    leaves_at = dict(zip(env.possible_agents, env.engine.agent[:, 5]))
+    leaves_at = dict(zip(env.possible_agents, env.engine.params.agent[0, :, Agent.LEAVES_AT_S]))
     left: dict[str, float] = {}
     total, cost_weight = 0.0, env.config.reward.cost_weight_per_kusd
     while env.agents:
@@ -137,12 +138,11 @@ def test_each_device_observes_the_team_map_and_its_own_window() -> None:
     env = multi_search_v0.parallel_env(devices=("rov", "auv", "sonar", "rov"), **FAST)
     env.reset(seed=0)
     engine, s = env.engine, env.engine.state
-    grid, p = engine.grid, engine.params
-    n_c, w, cell = p.coarse_cells, p.window_cells, grid.cell_m
+    grid, q, layout = engine.grid, engine.params, engine.layout
+    n_c, w, cell = layout.coarse_cells, layout.window_cells, grid.cell_m
     # a raster with mass everywhere, so that windows at the edges mix cells and zeros
-    engine.raster[0] = np.random.default_rng(0).random(grid.shape)
-    fill_coarse(engine.raster, engine.block_x, engine.block_y, 0, 0, grid.n_x - 1, 0,
-                grid.n_y - 1, engine.coarse)  # fmt: skip
+    s.raster[0] = np.random.default_rng(0).random(grid.shape)
+    fill_coarse(s.raster, q.block_x, q.block_y, 0, 0, grid.n_x - 1, 0, grid.n_y - 1, s.coarse)
     cells = np.array(
         [  # each device's cell (i, j)
             (grid.n_x // 2, grid.n_y // 2),  # inside
@@ -151,26 +151,22 @@ def test_each_device_observes_the_team_map_and_its_own_window() -> None:
             (-40, -40),  # far off the grid
         ]
     )
-    s.device[0, :, 0] = grid.origin_x_m + (cells[:, 0] + 0.5) * cell
-    s.device[0, :, 1] = grid.origin_y_m + (cells[:, 1] + 0.5) * cell
-    observe_rows(s.device, s.clock, engine.raster, engine.coarse, engine.agent, p, engine.obs,
-                 np.arange(engine.n_episodes))  # fmt: skip
+    s.device[0, :, Device.X_M] = grid.origin_x_m + (cells[:, 0] + 0.5) * cell
+    s.device[0, :, Device.Y_M] = grid.origin_y_m + (cells[:, 1] + 0.5) * cell
+    observe_rows(s, q, engine.kernel_params, np.arange(engine.n_episodes))
 
-    top = engine.coarse[0].max()
+    top = s.coarse[0].max()
     cell_scale = grid.n_x * grid.n_y / (n_c * n_c) / top
     pad = 64  # cells of zeros around the grid: more than any window here reaches past it
     padded = np.zeros((grid.n_x + 2 * pad, grid.n_y + 2 * pad))
-    padded[pad:-pad, pad:-pad] = np.minimum(engine.raster[0] * cell_scale, 1.0)
-    start = N_FEATURES + n_c * n_c
+    padded[pad:-pad, pad:-pad] = np.minimum(s.raster[0] * cell_scale, 1.0)
     for a, (i, j) in enumerate(cells):
-        row = engine.obs[0, a]
-        np.testing.assert_allclose(
-            row[N_FEATURES:start], (engine.coarse[0] / top).ravel(), rtol=1e-6
-        )
+        row = s.obs[0, a]
+        np.testing.assert_allclose(row[layout.coarse], (s.coarse[0] / top).ravel(), rtol=1e-6)
         i0, j0 = i - w // 2 + pad, j - w // 2 + pad
         window = padded[i0 : i0 + w, j0 : j0 + w]
-        np.testing.assert_allclose(row[start : start + w * w], window.ravel(), rtol=1e-6)
-    windows = engine.obs[0, :, start : start + w * w]
+        np.testing.assert_allclose(row[layout.window], window.ravel(), rtol=1e-6)
+    windows = s.obs[0, :, layout.window]
     assert (windows[:3] > 0).any(axis=1).all() and (windows[1:3] == 0).any(axis=1).all()
     assert (windows[3] == 0).all() and (windows == 1.0).any()  # clipped somewhere
 
@@ -399,16 +395,15 @@ def test_each_fleet_observation_equals_a_full_fill_of_the_state_the_step_leaves(
     env = multi_search_v0.parallel_env(devices=("rov", "auv"), cloud_particles=2000)
     engine = env.engine
     rng = np.random.default_rng(2)
-    fill = np.zeros_like(engine.obs)
+    fill = np.zeros_like(engine.state.obs)
     env.reset(seed=0)
     engine.state.device[0, 1, :2] = engine.cloud_xy[0]  # the AUV searches, the ROV transits
     for _ in range(60):
         obs, *_ = env.step({a: rng.uniform(-1, 1, 2) for a in env.agents})
         s = engine.state
-        observe_rows(s.device, s.clock, engine.raster, engine.coarse, engine.agent,
-                     engine.params, fill, np.arange(1))  # fmt: skip
+        observe_rows(s._replace(obs=fill), engine.params, engine.kernel_params, np.arange(1))
         for agent, row in obs.items():
             np.testing.assert_array_equal(row, fill[0, env.possible_agents.index(agent)])
         if not env.agents:
             break
-    assert engine.belief.mass[0] < 1.0
+    assert engine.state.mass[0] < 1.0

@@ -6,13 +6,17 @@ The SB3 adapters import stable-baselines3 (and torch) on first use, not with thi
 from typing import Any
 
 from .search_env import SubSearchEnv, make_config
-from .types import EnvConfig, ObservationConfig, RewardConfig
+from .types import EnvConfig, EnvParams, EnvState, ObservationConfig, ObsLayout, Own, RewardConfig
 from .vector_env import SubSearchVectorEnv
 
 __all__ = [
     "EnvConfig",
+    "EnvParams",
+    "EnvState",
     "MultiSearchVecEnvSB3",
+    "ObsLayout",
     "ObservationConfig",
+    "Own",
     "RewardConfig",
     "SubSearchEnv",
     "SubSearchVecEnvSB3",

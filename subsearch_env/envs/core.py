@@ -1,48 +1,54 @@
 """The episode's pure, batch-first core: one compiled step for E episodes of A devices each.
 
-``step_batch`` moves every device through its decision interval in ``sub_steps`` legs (turn
-toward the commanded heading within the turn-rate limit, then a straight leg). After each
-device's leg: the detection test of every target not yet found, and the Bayesian update of
-its episode's shared belief for the leg's swath (``search.belief``; looks are independent, so
-fusing them one after another is exact), with the same sensor model (``search.sensors``). A
-particle belief takes a device's straight run of legs as one look when the run ends: the
-sensor models make any cut of a path into legs give the same looks, and one look visits the
-particles near the run once rather than once per leg. Then the clock, cost and the team's
-reward, and each device's observation. SubSearch-v0 is E = 1, A = 1; its vector env E = N,
-A = 1; the PettingZoo env A = number of devices. Episodes run in parallel threads; nothing
-here exists twice. Python calls it through ``run_batch`` (``run_one`` for one episode,
-without threads), which view its arrays from a table of their addresses
-(:func:`buffer_table`): a call then unboxes two arguments, not 26.
+``step_batch(state, params, p)`` moves every device through its decision interval in
+``sub_steps`` legs (turn toward the commanded heading within the turn-rate limit, then a
+straight leg). After each device's leg: the detection test of every target not yet found, and
+the Bayesian update of its episode's shared belief for the leg's swath (``search.belief``;
+looks are independent, so fusing them one after another is exact), with the same sensor model
+(``search.sensors``). A particle belief takes a device's straight run of legs as one look when
+the run ends: the sensor models make any cut of a path into legs give the same looks, and one
+look visits the particles near the run once rather than once per leg. Then the clock, cost
+and the team's reward, and each device's observation. Each episode reads its own scene's row
+of :class:`~.types.EnvParams` (grid, cloud, devices). SubSearch-v0 is E = 1, A = 1; its
+vector env E = N, A = 1; the PettingZoo env A = number of devices. Episodes run in parallel
+threads; nothing here exists twice.
+
+Python calls it through ``run_batch`` (``run_one`` for one episode, without threads) on a
+table of the arrays' addresses and shapes (:func:`buffer_table`), which compiled code views
+as the :class:`~.types.EnvState` and :class:`~.types.EnvParams` again: a call then unboxes
+two arguments, not thirty. The table's rows and the views follow from the declarations in
+``types``.
 """
 
 from __future__ import annotations
 
 import math
 import types
-from collections.abc import Sequence
 
 import numba
 import numpy as np
-from llvmlite import ir
 from numba import types as nb_types
 from numba.core import cgutils
 from numba.extending import intrinsic
 
-from ..search.belief import (
-    _MAX_POD,
-    CHUNK,
-    cell_mass,
-    update_grid_row,
-    update_particle_row,
-)
 from ..search.sensors import SensorKernel, point_pod
-from .types import KernelParams
+from ..search.update import CHUNK, MAX_POD, cell_mass, update_grid_row, update_particle_row
+from .types import (
+    POSITION_CLIP,
+    Agent,
+    Budget,
+    Clock,
+    Device,
+    EnvParams,
+    EnvState,
+    Grid,
+    KernelParams,
+    Own,
+    RewardPart,
+    array_specs,
+)
 
 __all__ = [
-    "AGENT_COLUMNS",
-    "N_FEATURES",
-    "POSITION_CLIP",
-    "STEP_BUFFERS",
     "buffer_table",
     "discrete_actions",
     "fill_coarse",
@@ -52,19 +58,12 @@ __all__ = [
     "run_one",
     "step_batch",
     "step_one",
+    "views",
 ]
 
-N_FEATURES = 7  # x, y (grid half-extents from its centre), sin, cos heading, speed, time left, POS
-POSITION_CLIP = 20.0  # half-extents: room for the transit from the host ship
-# Per-device constants, (A, 10): the kernel's view of each DeviceSpec.
-AGENT_COLUMNS = (
-    "speed_mps", "turn_rate_rps", "swath_width_m", "hourly_cost_usd", "ready_at_s",
-    "leaves_at_s", "sensor_model", "sensor_reach_m", "sensor_pd", "sensor_hazard_m2",
-)  # fmt: skip
-_SPEED, _TURN, _SWATH, _COST_RATE, _READY, _LEAVES, _MODEL, _REACH, _PD, _HAZARD = range(10)
-_ELAPSED, _POS, _COST, _SWEPT, _UNBILLED = range(5)
 _NO_RUN, _RUN, _FIRST_RUN = range(3)  # a device's straight run not yet looked along
 _ON_HEADING_RAD = 1e-12  # a heading error below this is rounding, not a turn
+_N_OWN = len(Own)
 
 
 def discrete_actions() -> np.ndarray:
@@ -126,156 +125,107 @@ def _leg(
     already within rounding of the command is kept as it is, so that a straight run's legs
     share one heading exactly and its looks can be taken as one (``step_batch``).
     """
-    x, y, heading = device[e, a, 0], device[e, a, 1], device[e, a, 2]
+    x, y = device[e, a, Device.X_M], device[e, a, Device.Y_M]
+    heading = device[e, a, Device.HEADING_RAD]
     command = math.sqrt(an * an + ae * ae)
     turn = 0.0
     if command > 1e-9:
         wanted = (math.atan2(ae, an) - heading + math.pi) % (2.0 * math.pi) - math.pi
         if abs(wanted) > _ON_HEADING_RAD:
-            limit = agent[a, _TURN] * dt
+            limit = agent[a, Agent.TURN_RATE_RPS] * dt
             turn = min(max(wanted, -limit), limit)
-    speed = min(command, 1.0) * agent[a, _SPEED]
+    speed = min(command, 1.0) * agent[a, Agent.SPEED_MPS]
     mean_heading = heading + 0.5 * turn
     x1 = x + speed * dt * math.cos(mean_heading)
     y1 = y + speed * dt * math.sin(mean_heading)
-    device[e, a, 0], device[e, a, 1] = x1, y1
+    device[e, a, Device.X_M], device[e, a, Device.Y_M] = x1, y1
     if turn != 0.0:
-        device[e, a, 2] = (heading + turn + math.pi) % (2.0 * math.pi) - math.pi
-    device[e, a, 3] = speed
+        device[e, a, Device.HEADING_RAD] = (heading + turn + math.pi) % (2.0 * math.pi) - math.pi
+    device[e, a, Device.SPEED_MPS] = speed
     return x, y, x1, y1, mean_heading
-
-
-def _prefetcher(write: int):  # noqa: ANN202
-    """An intrinsic (array, offset): ask the cache for the line of element ``offset`` of the
-    array's data (C order), to read (``write`` 0) or to write (1)."""
-
-    @intrinsic
-    def prefetch(typingctx, array, offset):  # noqa: ANN001, ANN202 - numba's protocol
-        def codegen(context, builder, signature, args):  # noqa: ANN001, ANN202
-            data = context.make_array(signature.args[0])(context, builder, args[0]).data
-            address = builder.bitcast(builder.gep(data, [args[1]]), cgutils.voidptr_t)
-            i32 = ir.IntType(32)
-            function = cgutils.get_or_insert_function(
-                builder.module,
-                ir.FunctionType(ir.VoidType(), [cgutils.voidptr_t, i32, i32, i32]),
-                "llvm.prefetch.p0",
-            )
-            builder.call(function, [address, i32(write), i32(3), i32(1)])
-            return context.get_dummy_value()
-
-        return nb_types.void(array, nb_types.intp), codegen
-
-    return prefetch
-
-
-_prefetch_read, _prefetch_write = _prefetcher(0), _prefetcher(1)
-
-
-@numba.njit(cache=True, inline="always")
-def _prefetch_episode(
-    e: int, device: np.ndarray, raster: np.ndarray, coarse: np.ndarray, obs: np.ndarray,
-    particle_weights: np.ndarray, index_start: np.ndarray, p: KernelParams,
-) -> None:  # fmt: skip
-    """Hint the caches with what episode ``e``'s step will touch first, so that the memory
-    latency of the next episode overlaps the arithmetic of this one."""
-    n_x, n_y = raster.shape[1], raster.shape[2]
-    for k in range(0, coarse.shape[1] * coarse.shape[2], 8):
-        _prefetch_read(coarse, e * coarse.shape[1] * coarse.shape[2] + k)
-    for k in range(0, obs.shape[1] * obs.shape[2], 16):
-        _prefetch_write(obs, e * obs.shape[1] * obs.shape[2] + k)
-    # around the first device only: a hint need not cover a fleet
-    half = p.window_cells // 2
-    ci = int(math.floor((device[e, 0, 0] - p.grid_x0_m) / p.cell_m))
-    cj = int(math.floor((device[e, 0, 1] - p.grid_y0_m) / p.cell_m))
-    j0, j1 = max(cj - half, 0), min(cj + half, n_y - 1)
-    if j0 <= j1:
-        for i in range(max(ci - half, 0), min(ci + half, n_x - 1) + 1):
-            _prefetch_write(raster, (e * n_x + i) * n_y + j0)
-            _prefetch_write(raster, (e * n_x + i) * n_y + j1)
-    if p.particles:
-        cells = p.index_split * p.index_split
-        for i in range(max(ci - 1, 0), min(ci + 1, n_x - 1) + 1):
-            for j in range(max(cj - 1, 0), min(cj + 1, n_y - 1) + 1):
-                c = i * n_y + j
-                for n in range(index_start[c * cells], index_start[(c + 1) * cells], 8):
-                    _prefetch_write(particle_weights, e * particle_weights.shape[1] + n)
 
 
 @numba.njit(cache=True, inline="always")
 def _sensor(agent: np.ndarray, a: int) -> SensorKernel:
-    return SensorKernel(int(agent[a, _MODEL]), agent[a, _REACH], agent[a, _PD], agent[a, _HAZARD])
+    return SensorKernel(
+        int(agent[a, Agent.SENSOR_MODEL]), agent[a, Agent.SENSOR_REACH_M],
+        agent[a, Agent.SENSOR_PD], agent[a, Agent.SENSOR_HAZARD_M2],
+    )  # fmt: skip
 
 
 @numba.njit(cache=True, inline="always")
 def _look(
     e: int, x0: float, y0: float, x1: float, y1: float, first: bool, sensor: SensorKernel,
-    clock: np.ndarray, grid_weights: np.ndarray, particle_weights: np.ndarray,
-    mass: np.ndarray, points: np.ndarray, index_start: np.ndarray, raster: np.ndarray,
-    p: KernelParams, scratch: np.ndarray, changed: np.ndarray,
+    clock: np.ndarray, particle_weights: np.ndarray, mass: np.ndarray, points: np.ndarray,
+    index_start: np.ndarray, raster: np.ndarray, grid: np.ndarray, p: KernelParams,
+    scratch: np.ndarray, changed: np.ndarray,
 ) -> None:  # fmt: skip
     """Bayes' update of episode e's belief after a missed look along (x0, y0) -> (x1, y1), and
     its probability of success so far; ``changed`` (i0, i1, j0, j1) grows to the cells whose
-    mass the look changed."""
+    mass the look changed. ``points``, ``index_start`` and ``grid`` are the episode's scene's."""
     n_x, n_y = raster.shape[1], raster.shape[2]
+    gx0, gy0, cell_m = grid[Grid.ORIGIN_X_M], grid[Grid.ORIGIN_Y_M], grid[Grid.CELL_M]
     reach = sensor.reach_m
     # the cells within reach of the look, unclipped
-    li0 = int(math.floor((min(x0, x1) - reach - p.grid_x0_m) / p.cell_m))
-    li1 = int(math.floor((max(x0, x1) + reach - p.grid_x0_m) / p.cell_m))
-    lj0 = int(math.floor((min(y0, y1) - reach - p.grid_y0_m) / p.cell_m))
-    lj1 = int(math.floor((max(y0, y1) + reach - p.grid_y0_m) / p.cell_m))
+    li0 = int(math.floor((min(x0, x1) - reach - gx0) / cell_m))
+    li1 = int(math.floor((max(x0, x1) + reach - gx0) / cell_m))
+    lj0 = int(math.floor((min(y0, y1) - reach - gy0) / cell_m))
+    lj1 = int(math.floor((max(y0, y1) + reach - gy0) / cell_m))
     if li1 < 0 or li0 >= n_x or lj1 < 0 or lj0 >= n_y:
         return  # off the grid (in transit): the belief has no mass there
     if p.particles:
         looked = update_particle_row(
-            particle_weights[e], mass, e, raster[e], points, index_start, p.index_split,
-            p.grid_x0_m, p.grid_y0_m, p.cell_m, n_y, x0, y0, x1, y1, first, sensor, scratch,
+            particle_weights[e], mass, e, raster[e], points, index_start, p.index_split, gx0,
+            gy0, cell_m, n_y, x0, y0, x1, y1, first, sensor, scratch,
         )  # fmt: skip
-    else:
+    else:  # a grid belief's raster is its weights
         looked = update_grid_row(
-            grid_weights[e], mass, e, p.grid_x0_m, p.grid_y0_m, p.cell_m, p.subsamples, x0, y0,
-            x1, y1, first, sensor,
-        )  # fmt: skip
-    clock[e, _POS] += (1.0 - clock[e, _POS]) * looked
+            raster[e], mass, e, gx0, gy0, cell_m, p.subsamples, x0, y0, x1, y1, first, sensor
+        )
+    clock[e, Clock.POS] += (1.0 - clock[e, Clock.POS]) * looked
     if looked > 0.0:
         changed[0], changed[1] = min(changed[0], li0), max(changed[1], li1)
         changed[2], changed[3] = min(changed[2], lj0), max(changed[3], lj1)
 
 
 @numba.njit(cache=True, parallel=True)
-def step_batch(
-    actions: np.ndarray,  # (E, A, 2) commanded velocity, fractions of cruise speed (north, east)
-    device: np.ndarray,  # (E, A, 4) x_m, y_m, heading_rad, speed_mps
-    on_station: np.ndarray,  # (E, A) bool: the sensor has looked since deployment
-    clock: np.ndarray,  # (E, 5) elapsed_s, pos, cost_usd, swept_m2, unbilled_s
-    targets: np.ndarray,  # (E, K, 2) true resting positions
-    found: np.ndarray,  # (E, K) bool
-    found_at_s: np.ndarray,  # (E, K) mission clock of each find (inf until found)
-    key: np.ndarray,  # (E,) uint64 per-episode key of the detection draws
-    steps: np.ndarray,  # (E,) int64 decisions taken this episode
-    done: np.ndarray,  # (E,) bool
-    grid_weights: np.ndarray,  # (E, n_x, n_y) grid belief, or unused (E, 1, 1)
-    particle_weights: np.ndarray,  # (E, N) particle belief, or unused (E, 1)
-    mass: np.ndarray,  # (E,) the belief's total weight Z
-    points: np.ndarray,  # (N, 2) particle positions (particle belief) or (0, 2)
-    index_start: np.ndarray,  # (n_x n_y S^2 + 1,) first particle of each index cell, or (1,)
-    raster: np.ndarray,  # (E, n_x, n_y) cell masses: the weights themselves for a grid belief
-    coarse: np.ndarray,  # (E, C, C) unnormalised mass of each coarse block
-    block_x: np.ndarray,  # (C + 1,) first fine row of each coarse block
-    block_y: np.ndarray,  # (C + 1,)
-    agent: np.ndarray,  # (A, 10) per-device constants, AGENT_COLUMNS
-    obs: np.ndarray,  # (E, A, D) float32 out
-    reward: np.ndarray,  # (E,) out: the team's
-    reward_parts: np.ndarray,  # (E, 3) out: time, cost, shaping
-    terminated: np.ndarray,  # (E,) out: every target found
-    truncated: np.ndarray,  # (E,) out: out of time (life support, or every device spent)
-    p: KernelParams,
-) -> bool:
-    """One decision interval of every episode, in place; False (nothing done) if an action is
-    not finite. Finite actions are clipped to [-1, 1]."""
+def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
+    """One decision interval of every episode, in place; False (nothing done) if a command is
+    not finite. Finite commands are clipped to [-1, 1]."""
+    # Each field is taken out of its tuple, one assignment each, before the parallel loop:
+    # numba's parfors lose the writes to an array reached through a tuple's attribute inside
+    # ``prange``, or unpacked from a tuple of such attributes (numba 0.6x).
+    commands = s.commands
+    device = s.device
+    on_station = s.on_station
+    clock = s.clock
+    targets = s.targets
+    found = s.found
+    found_at_s = s.found_at_s
+    key = s.key
+    steps = s.steps
+    done = s.done
+    scene = s.scene
+    particle_weights = s.particle_weights
+    mass = s.mass
+    raster = s.raster
+    coarse = s.coarse
+    obs = s.obs
+    reward = s.reward
+    reward_parts = s.reward_parts
+    terminated = s.terminated
+    truncated = s.truncated
+    grids = q.grid
+    budgets = q.budget
+    agents = q.agent
+    points = q.points
+    index_start = q.index_start
+    block_x = q.block_x
+    block_y = q.block_y
     n_episodes, n_agents = device.shape[0], device.shape[1]
     for e in range(n_episodes):
         for a in range(n_agents):
-            if not (math.isfinite(actions[e, a, 0]) and math.isfinite(actions[e, a, 1])):
+            if not (math.isfinite(commands[e, a, 0]) and math.isfinite(commands[e, a, 1])):
                 return False
     n_x, n_y = raster.shape[1], raster.shape[2]
     leg_s = p.interval_s / p.sub_steps
@@ -286,37 +236,37 @@ def step_batch(
     runs = np.empty((n_episodes, n_agents, 5))
     run_states = np.empty((n_episodes, n_agents), dtype=np.int8)
     for e in numba.prange(n_episodes):
-        if e + 1 < n_episodes:
-            _prefetch_episode(e + 1, device, raster, coarse, obs, particle_weights, index_start, p)
         terminated[e] = False
         truncated[e] = False
         if done[e]:
             reward[e] = 0.0  # stepped after its end: the callers refuse this
             continue
+        sc = scene[e]
+        agent, grid, horizon_s = agents[sc], grids[sc], budgets[sc, Budget.HORIZON_S]
+        scene_points, scene_index = points[sc], index_start[sc]
         scratch, changed, run, run_state = scratches[e], changes[e], runs[e], run_states[e]
         changed[0], changed[1], changed[2], changed[3] = n_x, -1, n_y, -1
         run_state[:] = _NO_RUN
-        elapsed0, pos0, mass0 = clock[e, _ELAPSED], clock[e, _POS], mass[e]
+        elapsed0, pos0, mass0 = clock[e, Clock.ELAPSED_S], clock[e, Clock.POS], mass[e]
         cost_usd = 0.0
         for leg in range(p.sub_steps):
-            dt = min(leg_s, p.horizon_s - clock[e, _ELAPSED])
-            now = clock[e, _ELAPSED]
+            dt = min(leg_s, horizon_s - clock[e, Clock.ELAPSED_S])
+            now = clock[e, Clock.ELAPSED_S]
             for a in range(n_agents):
-                if now >= agent[a, _LEAVES]:
+                if now >= agent[a, Agent.LEAVES_AT_S]:
                     continue  # spent: back aboard, no longer paid for
-                cost_usd += agent[a, _COST_RATE] * dt / 3600.0
-                if now < agent[a, _READY]:
+                cost_usd += agent[a, Agent.HOURLY_COST_USD] * dt / 3600.0
+                if now < agent[a, Agent.READY_AT_S]:
                     continue  # still launching and descending
-                an = min(max(actions[e, a, 0], -1.0), 1.0)
-                ae = min(max(actions[e, a, 1], -1.0), 1.0)
+                an = min(max(commands[e, a, 0], -1.0), 1.0)
+                ae = min(max(commands[e, a, 1], -1.0), 1.0)
                 x0, y0, x1, y1, heading = _leg(device, e, a, an, ae, agent, dt)
                 first = not on_station[e, a]
                 on_station[e, a] = True
                 sensor = _sensor(agent, a)
                 if not p.particles:
-                    _look(e, x0, y0, x1, y1, first, sensor, clock, grid_weights,
-                          particle_weights, mass, points, index_start, raster, p, scratch,
-                          changed)  # fmt: skip
+                    _look(e, x0, y0, x1, y1, first, sensor, clock, particle_weights, mass,
+                          scene_points, scene_index, raster, grid, p, scratch, changed)  # fmt: skip
                 elif run_state[a] != _NO_RUN and heading == run[a, 4]:
                     run[a, 2], run[a, 3] = x1, y1  # the straight run goes on
                 else:
@@ -325,14 +275,15 @@ def step_batch(
                     # leg by leg below, so nothing reads the belief in between.
                     if run_state[a] != _NO_RUN:
                         _look(e, run[a, 0], run[a, 1], run[a, 2], run[a, 3],
-                              run_state[a] == _FIRST_RUN, sensor, clock, grid_weights,
-                              particle_weights, mass, points, index_start, raster, p, scratch,
+                              run_state[a] == _FIRST_RUN, sensor, clock, particle_weights, mass,
+                              scene_points, scene_index, raster, grid, p, scratch,
                               changed)  # fmt: skip
                     run[a, 0], run[a, 1], run[a, 2], run[a, 3], run[a, 4] = x0, y0, x1, y1, heading
                     run_state[a] = _FIRST_RUN if first else _RUN
-                half = 0.5 * agent[a, _SWATH]
-                length = device[e, a, 3] * dt  # its speed times its time: the chord
-                clock[e, _SWEPT] += length * agent[a, _SWATH] + (
+                swath_m = agent[a, Agent.SWATH_WIDTH_M]
+                half = 0.5 * swath_m
+                length = device[e, a, Device.SPEED_MPS] * dt  # its speed times its time: the chord
+                clock[e, Clock.SWEPT_M2] += length * swath_m + (
                     math.pi * half * half if first else 0.0
                 )
                 dx, dy = x1 - x0, y1 - y0
@@ -344,10 +295,10 @@ def step_batch(
                         sensor, first,
                     )  # fmt: skip
                     counter = ((steps[e] * p.sub_steps + leg) * n_agents + a) * 64 + k
-                    if _uniform(key[e], counter) < min(pod, _MAX_POD):
+                    if _uniform(key[e], counter) < min(pod, MAX_POD):
                         found[e, k] = True
                         found_at_s[e, k] = now + dt
-            clock[e, _ELAPSED] = now + dt
+            clock[e, Clock.ELAPSED_S] = now + dt
             all_found = True
             for k in range(targets.shape[1]):
                 all_found = all_found and found[e, k]
@@ -356,30 +307,30 @@ def step_batch(
                 break
             spent = True
             for a in range(n_agents):
-                spent = spent and clock[e, _ELAPSED] >= agent[a, _LEAVES]
-            if clock[e, _ELAPSED] >= p.horizon_s or spent:
+                spent = spent and clock[e, Clock.ELAPSED_S] >= agent[a, Agent.LEAVES_AT_S]
+            if clock[e, Clock.ELAPSED_S] >= horizon_s or spent:
                 truncated[e] = True
                 break
         for a in range(n_agents):
             if run_state[a] != _NO_RUN:
                 _look(e, run[a, 0], run[a, 1], run[a, 2], run[a, 3], run_state[a] == _FIRST_RUN,
-                      _sensor(agent, a), clock, grid_weights, particle_weights, mass, points,
-                      index_start, raster, p, scratch, changed)  # fmt: skip
+                      _sensor(agent, a), clock, particle_weights, mass, scene_points,
+                      scene_index, raster, grid, p, scratch, changed)  # fmt: skip
         done[e] = terminated[e] or truncated[e]
         steps[e] += 1
-        hours = (clock[e, _ELAPSED] - elapsed0 + clock[e, _UNBILLED]) / 3600.0
-        if clock[e, _UNBILLED] > 0.0:  # the time before the first device is on station
-            cost_usd += p.initial_cost_usd
-            clock[e, _UNBILLED] = 0.0
-        clock[e, _COST] += cost_usd
+        hours = (clock[e, Clock.ELAPSED_S] - elapsed0 + clock[e, Clock.UNBILLED_S]) / 3600.0
+        if clock[e, Clock.UNBILLED_S] > 0.0:  # the time before the first device is on station
+            cost_usd += budgets[sc, Budget.INITIAL_COST_USD]
+            clock[e, Clock.UNBILLED_S] = 0.0
+        clock[e, Clock.COST_USD] += cost_usd
         shaping = 0.0
         if p.shaping_scale > 0.0:
-            after = 0.0 if terminated[e] else p.shaping_scale * clock[e, _POS]
+            after = 0.0 if terminated[e] else p.shaping_scale * clock[e, Clock.POS]
             shaping = p.shaping_gamma * after - p.shaping_scale * pos0
-        reward_parts[e, 0] = -hours
-        reward_parts[e, 1] = -p.cost_weight_per_kusd * cost_usd / 1000.0
-        reward_parts[e, 2] = shaping
-        reward[e] = reward_parts[e, 0] + reward_parts[e, 1] + shaping
+        reward_parts[e, RewardPart.TIME] = -hours
+        reward_parts[e, RewardPart.COST] = -p.cost_weight_per_kusd * cost_usd / 1000.0
+        reward_parts[e, RewardPart.SHAPING] = shaping
+        reward[e] = reward_parts[e, RewardPart.TIME] + reward_parts[e, RewardPart.COST] + shaping
         rescaled = mass[e] > mass0  # the belief was rescaled to sum 1: every cell changed
         if rescaled:
             changed[0], changed[1], changed[2], changed[3] = 0, n_x - 1, 0, n_y - 1
@@ -389,10 +340,11 @@ def step_batch(
         if belief_changed:
             if p.particles and rescaled:  # else the updates kept the raster up to date
                 _raster_particles(
-                    particle_weights, index_start, p.index_split, raster, e, i0, i1, j0, j1
+                    particle_weights, scene_index, p.index_split, raster, e, i0, i1, j0, j1
                 )
             fill_coarse(raster, block_x, block_y, e, i0, i1, j0, j1, coarse)
-        _observe_episode(e, device, clock, raster, coarse, agent, p, obs, belief_changed)
+        _observe_episode(e, device, clock, raster, coarse, agent, grid, horizon_s, p, obs,
+                         belief_changed)  # fmt: skip
     return True
 
 
@@ -411,71 +363,76 @@ step_one = _serial_twin(step_batch, "step_one")
 @numba.njit(cache=True)
 def _observe_episode(
     e: int, device: np.ndarray, clock: np.ndarray, raster: np.ndarray, coarse: np.ndarray,
-    agent: np.ndarray, p: KernelParams, obs: np.ndarray, map_changed: bool,
+    agent: np.ndarray, grid: np.ndarray, horizon_s: float, p: KernelParams, obs: np.ndarray,
+    map_changed: bool,
 ) -> None:  # fmt: skip
-    """Fill obs[e] (A, D): per device its features, the coarse map, its window, teammates.
+    """Fill obs[e] (A, D) as :class:`~.types.ObsLayout` lays it out: per device its own
+    features, the coarse map, its window, its teammates; ``agent`` and ``grid`` are the
+    episode's scene's.
 
     ``map_changed`` False: the belief is as at the last fill, whose coarse maps obs[e] holds.
     """
     n_x, n_y = raster.shape[1], raster.shape[2]
     n_c, w = p.coarse_cells, p.window_cells
     n_agents = device.shape[1]
-    centre_x = p.grid_x0_m + 0.5 * n_x * p.cell_m
-    centre_y = p.grid_y0_m + 0.5 * n_y * p.cell_m
+    gx0, gy0, cell_m = grid[Grid.ORIGIN_X_M], grid[Grid.ORIGIN_Y_M], grid[Grid.CELL_M]
+    half_extent_m = grid[Grid.HALF_EXTENT_M]
+    centre_x = gx0 + 0.5 * n_x * cell_m
+    centre_y = gy0 + 0.5 * n_y * cell_m
     top = 0.0
     for bx in range(n_c):
         for by in range(n_c):
             top = max(top, coarse[e, bx, by])
     scale = 1.0 / top if top > 0.0 else 0.0
     cell_scale = n_x * n_y / (n_c * n_c) * scale
-    map_start = N_FEATURES
+    map_start = _N_OWN
     window_start = map_start + n_c * n_c
     for a in range(n_agents):
-        x, y = device[e, a, 0], device[e, a, 1]
-        obs[e, a, 0] = min(max((x - centre_x) / p.half_extent_m, -POSITION_CLIP), POSITION_CLIP)
-        obs[e, a, 1] = min(max((y - centre_y) / p.half_extent_m, -POSITION_CLIP), POSITION_CLIP)
-        obs[e, a, 2] = math.sin(device[e, a, 2])
-        obs[e, a, 3] = math.cos(device[e, a, 2])
-        obs[e, a, 4] = device[e, a, 3] / agent[a, _SPEED]
-        obs[e, a, 5] = max(0.0, 1.0 - clock[e, _ELAPSED] / min(p.horizon_s, agent[a, _LEAVES]))
-        obs[e, a, 6] = clock[e, _POS]
+        x, y = device[e, a, Device.X_M], device[e, a, Device.Y_M]
+        row = obs[e, a]
+        row[Own.X] = min(max((x - centre_x) / half_extent_m, -POSITION_CLIP), POSITION_CLIP)
+        row[Own.Y] = min(max((y - centre_y) / half_extent_m, -POSITION_CLIP), POSITION_CLIP)
+        row[Own.SIN_HEADING] = math.sin(device[e, a, Device.HEADING_RAD])
+        row[Own.COS_HEADING] = math.cos(device[e, a, Device.HEADING_RAD])
+        row[Own.SPEED] = device[e, a, Device.SPEED_MPS] / agent[a, Agent.SPEED_MPS]
+        row[Own.TIME_LEFT] = max(
+            0.0, 1.0 - clock[e, Clock.ELAPSED_S] / min(horizon_s, agent[a, Agent.LEAVES_AT_S])
+        )
+        row[Own.POS] = clock[e, Clock.POS]
         # the coarse map is the team's: computed once, copied to the others; kept as it was
         # while the belief is (most steps in transit)
         if map_changed and a == 0:
             k = map_start
             for bx in range(n_c):
                 for by in range(n_c):
-                    obs[e, 0, k] = coarse[e, bx, by] * scale
+                    row[k] = coarse[e, bx, by] * scale
                     k += 1
         elif map_changed:
-            obs[e, a, map_start:window_start] = obs[e, 0, map_start:window_start]
+            row[map_start:window_start] = obs[e, 0, map_start:window_start]
         # the window's cells on the grid, rows [r0, r1) and columns [c0, c1); zeros off it
-        ci = int(math.floor((x - p.grid_x0_m) / p.cell_m)) - w // 2
-        cj = int(math.floor((y - p.grid_y0_m) / p.cell_m)) - w // 2
+        ci = int(math.floor((x - gx0) / cell_m)) - w // 2
+        cj = int(math.floor((y - gy0) / cell_m)) - w // 2
         r0, r1 = min(max(-ci, 0), w), min(max(n_x - ci, 0), w)
         c0, c1 = min(max(-cj, 0), w), min(max(n_y - cj, 0), w)
         if r0 > 0 or r1 < w or c0 > 0 or c1 < w:
-            obs[e, a, window_start : window_start + w * w] = 0.0
+            row[window_start : window_start + w * w] = 0.0
         for di in range(r0, r1):
             k = window_start + di * w
             for dj in range(c0, c1):
-                obs[e, a, k + dj] = min(raster[e, ci + di, cj + dj] * cell_scale, 1.0)
+                row[k + dj] = min(raster[e, ci + di, cj + dj] * cell_scale, 1.0)
         k = window_start + w * w
         for m in range(n_agents):  # teammates, in agent order, skipping itself
             if m == a:
                 continue
-            tx = (device[e, m, 0] - centre_x) / p.half_extent_m
-            ty = (device[e, m, 1] - centre_y) / p.half_extent_m
-            obs[e, a, k] = min(max(tx, -POSITION_CLIP), POSITION_CLIP)
-            obs[e, a, k + 1] = min(max(ty, -POSITION_CLIP), POSITION_CLIP)
+            tx = (device[e, m, Device.X_M] - centre_x) / half_extent_m
+            ty = (device[e, m, Device.Y_M] - centre_y) / half_extent_m
+            row[k] = min(max(tx, -POSITION_CLIP), POSITION_CLIP)
+            row[k + 1] = min(max(ty, -POSITION_CLIP), POSITION_CLIP)
             k += 2
 
 
 @numba.njit(cache=True)
-def observe_rows(
-    device: np.ndarray, clock: np.ndarray, raster: np.ndarray, coarse: np.ndarray,
-    agent: np.ndarray, p: KernelParams, obs: np.ndarray, rows: np.ndarray,
-) -> None:  # fmt: skip
+def observe_rows(s: EnvState, q: EnvParams, p: KernelParams, rows: np.ndarray) -> None:
     """Fill obs[e] (A, D) from scratch for each episode e of ``rows`` (after a reset).
 
     Maps are relative to the densest coarse block, so they lie in [0, 1] whatever the total
@@ -483,45 +440,38 @@ def observe_rows(
     times the cells per block over the largest block's mass, clipped at 1.
     """
     for e in rows:
-        _observe_episode(e, device, clock, raster, coarse, agent, p, obs, True)
+        sc = s.scene[e]
+        _observe_episode(e, s.device, s.clock, s.raster, s.coarse, q.agent[sc], q.grid[sc],
+                         q.budget[sc, Budget.HORIZON_S], p, s.obs, True)  # fmt: skip
 
 
-# ``step_batch``'s arrays in its argument order, (name, dtype, ndim) each. Python hands the
-# step a table of their addresses and shapes rather than the arrays: on an empty kernel, the
-# 25 arrays and the params cost 1,136 ns a call to unbox, the table and the params 238 ns.
-STEP_BUFFERS = (
-    ("actions", np.float64, 3), ("device", np.float64, 3), ("on_station", np.bool_, 2),
-    ("clock", np.float64, 2), ("targets", np.float64, 3), ("found", np.bool_, 2),
-    ("found_at_s", np.float64, 2), ("key", np.uint64, 1), ("steps", np.int64, 1),
-    ("done", np.bool_, 1), ("grid_weights", np.float64, 3), ("particle_weights", np.float64, 2),
-    ("mass", np.float64, 1), ("points", np.float64, 2), ("index_start", np.int64, 1),
-    ("raster", np.float64, 3), ("coarse", np.float64, 3), ("block_x", np.int64, 1),
-    ("block_y", np.int64, 1), ("agent", np.float64, 2), ("obs", np.float32, 3),
-    ("reward", np.float64, 1), ("reward_parts", np.float64, 2), ("terminated", np.bool_, 1),
-    ("truncated", np.bool_, 1),
-)  # fmt: skip
+# --- the buffer table ----------------------------------------------------------------------
+
+_SPECS = {**array_specs(EnvState), **array_specs(EnvParams)}
 
 
-def buffer_table(buffers: Sequence[np.ndarray]) -> np.ndarray:
-    """The (25, 4) int64 table of ``buffers``' addresses and shapes (padded with 1s) that
-    :func:`run_batch` and :func:`run_one` step on.
+def buffer_table(state: EnvState, params: EnvParams) -> np.ndarray:
+    """The (fields, 4) int64 table of the arrays' addresses and shapes (padded with 1s), in the
+    order of the fields of EnvState then EnvParams, that :func:`run_batch`, :func:`run_one`
+    and :func:`reset_rows` take.
 
     The table does not keep the arrays alive: its owner must hold them as long as it steps.
-    Each must be C-contiguous, of its STEP_BUFFERS dtype and dimensions, which the views assume.
+    Each must be C-contiguous, of its declared dtype and dimensions, which the views assume.
     """
-    if len(buffers) != len(STEP_BUFFERS):
-        raise ValueError(f"buffers: {len(buffers)} arrays, the step takes {len(STEP_BUFFERS)}")
-    table = np.ones((len(STEP_BUFFERS), 4), dtype=np.int64)
-    for row, array, (name, dtype, ndim) in zip(table, buffers, STEP_BUFFERS):
+    arrays = (*state, *params)
+    table = np.ones((len(_SPECS), 4), dtype=np.int64)
+    for row, array, (name, spec) in zip(table, arrays, _SPECS.items(), strict=True):
         if not (
             isinstance(array, np.ndarray)
-            and array.dtype == dtype
-            and array.ndim == ndim
+            and array.dtype == spec.dtype
+            and array.ndim == spec.ndim
             and array.flags.c_contiguous
         ):
-            raise ValueError(f"buffer {name}: must be a C-contiguous {ndim}-d {dtype.__name__}")
+            raise ValueError(
+                f"buffer {name}: must be a C-contiguous {spec.ndim}-d {spec.dtype.__name__}"
+            )
         row[0] = array.ctypes.data
-        row[1 : 1 + ndim] = array.shape
+        row[1 : 1 + spec.ndim] = array.shape
     return table
 
 
@@ -535,77 +485,68 @@ def _pointer(typingctx, address):  # noqa: ANN001, ANN202 - numba's intrinsic pr
     return nb_types.voidptr(address), codegen
 
 
-@numba.njit(cache=True, inline="always")
-def _view1(table: np.ndarray, k: int, dtype):  # noqa: ANN001, ANN202
-    return numba.carray(_pointer(table[k, 0]), (table[k, 1],), dtype)
+def _compile_views():  # noqa: ANN202
+    """``views(table) -> (EnvState, EnvParams)`` of :func:`buffer_table`'s arrays, compiled.
+
+    Written out from the declarations, one ``numba.carray`` per field: compiled code needs the
+    dtype and number of dimensions of each view as constants. The source is attributed to this
+    file, whose cache entry it shares.
+    """
+    fields = []
+    for k, (name, spec) in enumerate(_SPECS.items()):
+        shape = "".join(f"table[{k}, {1 + d}], " for d in range(spec.ndim))
+        fields.append(f"{name}=carray(pointer(table[{k}, 0]), ({shape}), {spec.dtype.__name__})")
+    n_state = len(EnvState._fields)
+    source = (
+        "def views(table):\n"
+        f"    return (EnvState({', '.join(fields[:n_state])}),\n"
+        f"            EnvParams({', '.join(fields[n_state:])}))\n"
+    )
+    namespace = {"carray": numba.carray, "pointer": _pointer, "EnvState": EnvState,
+                 "EnvParams": EnvParams, **{t.__name__: t for t in
+                 (np.float64, np.float32, np.int64, np.uint64, np.bool_)}}  # fmt: skip
+    exec(compile(source, __file__, "exec"), namespace)  # noqa: S102 - our own declarations
+    return numba.njit(cache=True, inline="always")(namespace["views"])
 
 
-@numba.njit(cache=True, inline="always")
-def _view2(table: np.ndarray, k: int, dtype):  # noqa: ANN001, ANN202
-    return numba.carray(_pointer(table[k, 0]), (table[k, 1], table[k, 2]), dtype)
-
-
-@numba.njit(cache=True, inline="always")
-def _view3(table: np.ndarray, k: int, dtype):  # noqa: ANN001, ANN202
-    return numba.carray(_pointer(table[k, 0]), (table[k, 1], table[k, 2], table[k, 3]), dtype)
-
-
-@numba.njit(cache=True, inline="always")
-def _step_buffers(table: np.ndarray):  # noqa: ANN202 - the STEP_BUFFERS, as views
-    f8, b1, i8 = np.float64, np.bool_, np.int64
-    return (
-        _view3(table, 0, f8), _view3(table, 1, f8), _view2(table, 2, b1), _view2(table, 3, f8),
-        _view3(table, 4, f8), _view2(table, 5, b1), _view2(table, 6, f8),
-        _view1(table, 7, np.uint64), _view1(table, 8, i8), _view1(table, 9, b1),
-        _view3(table, 10, f8), _view2(table, 11, f8), _view1(table, 12, f8),
-        _view2(table, 13, f8), _view1(table, 14, i8), _view3(table, 15, f8),
-        _view3(table, 16, f8), _view1(table, 17, i8), _view1(table, 18, i8),
-        _view2(table, 19, f8), _view3(table, 20, np.float32), _view1(table, 21, f8),
-        _view2(table, 22, f8), _view1(table, 23, b1), _view1(table, 24, b1),
-    )  # fmt: skip
+views = _compile_views()
 
 
 @numba.njit(cache=True)
 def run_batch(table: np.ndarray, p: KernelParams) -> bool:
     """:func:`step_batch` on the arrays of ``table`` (:func:`buffer_table`)."""
-    return step_batch(*_step_buffers(table), p)
+    s, q = views(table)
+    return step_batch(s, q, p)
 
 
 @numba.njit(cache=True)
 def run_one(table: np.ndarray, p: KernelParams) -> bool:
     """:func:`step_one` on the arrays of ``table``: one episode, no threads."""
-    return step_one(*_step_buffers(table), p)
+    s, q = views(table)
+    return step_one(s, q, p)
 
 
 @numba.njit(cache=True)
-def reset_rows(
-    table: np.ndarray,  # the step's buffers (:func:`buffer_table`)
-    p: KernelParams,
-    rows: np.ndarray,  # (R,) int64 episodes to start again
-    start_s: float,  # the mission clock when the first device is on station
-    prior_particles: np.ndarray,  # (N,) a particle belief's prior weights, or unused (1,)
-    prior_cells: np.ndarray,  # (V, n_x, n_y) each variant's prior cell masses
-    prior_coarse: np.ndarray,  # (V, C, C) their coarse blocks
-    variant: np.ndarray,  # (E,) int64 each episode's scenario variant
-) -> None:
-    """Put episodes ``rows`` back at their start and fill their observations: the devices at
-    the host ship, the clock at ``start_s``, nothing found, the belief at its variant's prior.
-    Their targets and detection keys are the caller's draws."""
-    (_, device, on_station, clock, _, found, found_at_s, _, steps, done, _, particle_weights,
-     mass, _, _, raster, coarse, _, _, agent, obs, _, _, _, _) = _step_buffers(table)  # fmt: skip
+def reset_rows(table: np.ndarray, p: KernelParams, rows: np.ndarray) -> None:
+    """Put episodes ``rows`` back at the start of their scenes (``EnvState.scene``, set by the
+    caller) and fill their observations: the devices at the host ship, the clock at the
+    scene's start, nothing found, the belief at the scene's prior. Their targets and detection
+    keys are the caller's draws."""
+    s, q = views(table)
     for e in rows:
-        device[e] = 0.0  # the origin of the frame
-        on_station[e] = False
-        clock[e] = 0.0
-        clock[e, _ELAPSED] = start_s
-        clock[e, _UNBILLED] = start_s  # billed with the first step
-        found[e] = False
-        found_at_s[e] = np.inf
-        steps[e] = 0
-        done[e] = False
+        sc = s.scene[e]
+        s.device[e] = 0.0  # the origin of the frame
+        s.on_station[e] = False
+        s.clock[e] = 0.0
+        s.clock[e, Clock.ELAPSED_S] = q.budget[sc, Budget.START_S]
+        s.clock[e, Clock.UNBILLED_S] = q.budget[sc, Budget.START_S]  # billed with the first step
+        s.found[e] = False
+        s.found_at_s[e] = np.inf
+        s.steps[e] = 0
+        s.done[e] = False
         if p.particles:
-            particle_weights[e] = prior_particles
-        raster[e] = prior_cells[variant[e]]  # a grid belief's raster is its weights
-        mass[e] = 1.0
-        coarse[e] = prior_coarse[variant[e]]
-    observe_rows(device, clock, raster, coarse, agent, p, obs, rows)
+            s.particle_weights[e] = q.prior_particles[sc]
+        s.raster[e] = q.prior_cells[sc]
+        s.mass[e] = 1.0
+        s.coarse[e] = q.prior_coarse[sc]
+    observe_rows(s, q, p, rows)

@@ -1,14 +1,14 @@
 """The batch engine: E episodes' state and the calls into the compiled core.
 
-:class:`SearchEngine` owns the state of E episodes, each with A devices and K lost submersibles
-(devices, clock, shared belief, targets), and exposes ``reset(mask, rngs)`` and
-``step(actions)``. SubSearch-v0 is an engine with E = 1, A = 1; its vector env and SB3 adapter
-wrap one engine of E episodes; the PettingZoo env one of A devices. None computes physics.
+:class:`SearchEngine` owns the :class:`~.types.EnvState` of E episodes, each with A devices and
+K lost submersibles, and the :class:`~.types.EnvParams` of the scenes they search, and exposes
+``reset(mask, rngs)``, ``advance(actions)`` and the episodes' ``info``. SubSearch-v0 is an
+engine with E = 1, A = 1; its vector env and SB3 adapter wrap one engine of E episodes; the
+PettingZoo env one of A devices. None computes physics.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
@@ -20,28 +20,36 @@ from gymnasium import spaces
 from ..config import ConfigError
 from ..ocean import build_ocean
 from ..scenario import Scenario, load_scenario
-from ..search.belief import GridBelief, belief_prior, histogram, rasterise, resolve_kind
+from ..search.belief import grid_covering, histogram, resolve_kind
 from ..search.devices import DeviceSpec, get_device
-from ..search.sensors import DEFINITE_RANGE, INVERSE_CUBE
-from .core import (
-    AGENT_COLUMNS,
-    N_FEATURES,
-    POSITION_CLIP,
-    buffer_table,
-    discrete_actions,
-    fill_coarse,
-    reset_rows,
-    run_batch,
-    run_one,
-)
+from .core import buffer_table, discrete_actions, reset_rows, run_batch, run_one
 from .generator import scenario_bank, scenario_variants
-from .types import EnvConfig, EnvState, KernelParams
+from .scenes import Scene, build_params
+from .types import (
+    Budget,
+    Clock,
+    Device,
+    EnvConfig,
+    EnvState,
+    Grid,
+    KernelParams,
+    ObsLayout,
+    RewardPart,
+    allocate,
+)
 
-__all__ = ["SearchEngine"]
+__all__ = ["INFO_KEYS", "SearchEngine"]
+
+# Every env's ``info``, per episode (the fleet env adds the agent's ``device``).
+INFO_KEYS = (
+    "elapsed_s", "found", "targets_found", "probability_of_success", "cost_usd",
+    "area_swept_m2", "reward_time", "reward_cost", "reward_shaping", "found_at_s",
+)  # fmt: skip
 
 
 class SearchEngine:
-    """E search episodes on one scenario, each with the same fleet of A devices and K targets."""
+    """E search episodes, each of one scene: a variant of one scenario searched by one fleet of
+    A devices for K targets, or (:meth:`from_scenes`) any seas and fleets."""
 
     def __init__(
         self,
@@ -76,11 +84,12 @@ class SearchEngine:
                     f"device = {name!r}: sees only surfaced targets; the lost submersible "
                     "rests underwater (choose a seafloor device, e.g. rov, auv, sonar)"
                 )
+        variants = scenario_variants(self.scenario)
         if joint_targets is None:
             self.joint = None
             self.clouds = scenario_bank(self.scenario, config.cloud_particles, config.cloud_seed)
         else:
-            self.joint = tuple(joint_targets(v) for v in scenario_variants(self.scenario))
+            self.joint = tuple(joint_targets(v) for v in variants)
             for joint in self.joint:
                 if joint.ndim != 3 or joint.shape[1:] != (n_targets, 2):
                     raise ConfigError(
@@ -95,123 +104,91 @@ class SearchEngine:
                 "of the cloud"
             )
         self.belief_config = resolve_kind(config.belief, randomised=len(self.clouds) > 1)
-        if self.belief_config.kind == "particles" and len(self.clouds) > 1:
-            raise ConfigError(
-                "belief.kind = 'particles': needs a fixed scenario (its particles are the "
-                "cloud); use kind 'grid' or 'auto' with scenario randomisation"
-            )
-        self.belief = belief_prior(self.cloud_xy, self.belief_config, n_episodes)
-        self.grid = self.belief.grid
-        self.particles = not isinstance(self.belief, GridBelief)
-        # Each variant's prior on the common grid (the episode's searcher knows its variant).
+        self.particles = self.belief_config.kind == "particles"
+        # One grid over the mixture for every variant: the scenes differ in their priors only.
+        self.grid = grid_covering(
+            self.cloud_xy, self.belief_config.cell_m, self.belief_config.margin_m
+        )
         self.priors = np.stack([histogram(cloud, self.grid) for cloud in self.clouds])
-        ship_depth_m = float(build_ocean(self.scenario).depth_at(0.0, 0.0))
-        self.deployment_s = np.array([d.deployment_time_s(ship_depth_m) for d in self.device_specs])
-        life_left_s = 3600.0 * config.life_support_h - self.scenario.loss.time_since_contact_s
-        if life_left_s <= self.deployment_s.min():
-            raise ConfigError(
-                f"life_support_h = {config.life_support_h}: no time left to search after the "
-                f"loss ({self.scenario.loss.time_since_contact_s:.0f} s) and deployment "
-                f"({self.deployment_s.min():.0f} s)"
-            )
-        self.agent = np.zeros((self.n_agents, len(AGENT_COLUMNS)))
-        for a, spec in enumerate(self.device_specs):
-            sensor = spec.sensor
-            self.agent[a] = (
-                spec.cruise_speed_mps,
-                math.radians(spec.turn_rate_max_dps),
-                sensor.swath_width_m,
-                spec.hourly_cost_usd,
-                self.deployment_s[a],
-                self.deployment_s[a] + spec.endurance_s,
-                DEFINITE_RANGE if sensor.model == "definite_range" else INVERSE_CUBE,
-                sensor.reach_m,
-                sensor.detection_probability,
-                sensor.hazard_m2,
-            )
-        self.start_s = float(self.deployment_s.min())  # the clock starts when one is on station
-        obs_cfg = config.observation
-        n_c = obs_cfg.coarse_cells
-        self.params = KernelParams(
+        self._lay_out(
+            [
+                Scene(variant, cloud, self.grid, self.device_specs)
+                for variant, cloud in zip(variants, self.clouds, strict=True)
+            ]
+        )
+
+    @classmethod
+    def from_scenes(
+        cls, scenes: Sequence[Scene], config: EnvConfig, n_episodes: int
+    ) -> SearchEngine:
+        """E episodes of one target each, every episode searching one of ``scenes`` (drawn at
+        reset, or named: :meth:`reset`'s ``scenes``), each scene with its own sea, cloud, grid
+        and fleet; they share the grid's shape, the cloud's size and the fleet's size.
+
+        ``belief.kind: auto`` is the particle belief here: each scene's prior is its own cloud.
+        """
+        if isinstance(n_episodes, bool) or not isinstance(n_episodes, int) or n_episodes < 1:
+            raise ConfigError(f"num_envs = {n_episodes!r}: must be an integer >= 1")
+        if not scenes:
+            raise ConfigError("scenes: must hold at least one scene")
+        engine = cls.__new__(cls)
+        first = scenes[0]
+        engine.scenario, engine.config = first.scenario, config
+        engine.n_episodes, engine.n_agents, engine.n_targets = n_episodes, len(first.fleet), 1
+        engine.device_specs = tuple(first.fleet)
+        engine.joint = None
+        engine.clouds = tuple(scene.cloud_xy for scene in scenes)
+        engine.cloud_xy = np.concatenate(engine.clouds)
+        engine.belief_config = resolve_kind(config.belief, randomised=False)
+        engine.particles = engine.belief_config.kind == "particles"
+        engine.grid = first.grid
+        engine.priors = np.stack([histogram(scene.cloud_xy, scene.grid) for scene in scenes])
+        engine._lay_out(scenes)
+        return engine
+
+    def _lay_out(self, scenes: Sequence[Scene]) -> None:
+        """The scene table, the episodes' state, the spaces and the step's table."""
+        config, obs_cfg = self.config, self.config.observation
+        self.scene_scenarios = tuple(scene.scenario for scene in scenes)  # EnvParams' rows
+        self.params, self.scene_deployment_s = build_params(
+            scenes, self.belief_config, obs_cfg.coarse_cells, config.life_support_h
+        )
+        self.deployment_s = self.scene_deployment_s[0]
+        self.start_s = float(self.params.budget[0, Budget.START_S])
+        self.half_extent_m = float(self.params.grid[0, Grid.HALF_EXTENT_M])
+        self.kernel_params = KernelParams(
             interval_s=config.decision_interval_s,
             sub_steps=config.sub_steps,
-            horizon_s=life_left_s,
-            initial_cost_usd=float(self.agent[:, 3].sum()) * self.start_s / 3600.0,
             cost_weight_per_kusd=config.reward.cost_weight_per_kusd,
             shaping_scale=config.reward.shaping_scale,
             shaping_gamma=config.reward.shaping_gamma,
-            grid_x0_m=self.grid.origin_x_m,
-            grid_y0_m=self.grid.origin_y_m,
-            cell_m=self.grid.cell_m,
-            half_extent_m=0.5 * self.grid.cell_m * max(self.grid.n_x, self.grid.n_y),
-            coarse_cells=n_c,
+            coarse_cells=obs_cfg.coarse_cells,
             window_cells=obs_cfg.window_cells,
-            subsamples=config.belief.subsamples,
+            subsamples=self.belief_config.subsamples,
             particles=self.particles,
-            index_split=config.belief.index_split,
+            index_split=self.belief_config.index_split,
         )
-        self.block_x = np.ceil(np.arange(n_c + 1) * self.grid.n_x / n_c).astype(np.int64)
-        self.block_y = np.ceil(np.arange(n_c + 1) * self.grid.n_y / n_c).astype(np.int64)
-        # The kernel takes both belief forms, typed alike; the unused one is a dummy.
-        e = n_episodes
-        self.grid_weights = np.zeros((e, 1, 1)) if self.particles else self.belief.weights
-        self.particle_weights = self.belief.weights if self.particles else np.zeros((e, 1))
-        self.points = self.belief.points_xy if self.particles else np.zeros((0, 2))
-        self.index_start = self.belief.index_start if self.particles else np.zeros(1, np.int64)
-        # (V, n_x, n_y): each variant's cell masses at the start (one for a particle belief)
-        self.prior_cells = (
-            rasterise(belief_prior(self.cloud_xy, self.belief_config, 1))
-            if self.particles
-            else self.priors
-        )
-        self.raster = (
-            np.repeat(self.prior_cells, e, axis=0) if self.particles else self.belief.weights
-        )
-        self.prior_coarse = np.zeros((len(self.prior_cells), n_c, n_c))
-        for v in range(len(self.prior_cells)):
-            fill_coarse(self.prior_cells, self.block_x, self.block_y, v, 0, self.grid.n_x - 1,
-                        0, self.grid.n_y - 1, self.prior_coarse)  # fmt: skip
-        self.prior_particles = self.belief.prior if self.particles else np.zeros(1)
-        self.coarse = np.repeat(self.prior_coarse[:1], e, axis=0)
-        self.variant = np.zeros(e, dtype=np.int64)
-        self.state = EnvState.empty(e, self.n_agents, n_targets)
+        self.layout = ObsLayout.of(obs_cfg.coarse_cells, obs_cfg.window_cells, self.n_agents)
+        p = self.params
+        self.state: EnvState = allocate(EnvState, {
+            "E": self.n_episodes, "A": self.n_agents, "K": self.n_targets,
+            "N": p.prior_particles.shape[1], "X": p.prior_cells.shape[1],
+            "Y": p.prior_cells.shape[2], "C": obs_cfg.coarse_cells, "D": self.layout.size,
+        })  # fmt: skip
         self.discrete_table = discrete_actions()
-
-        n_obs = N_FEATURES + n_c * n_c + obs_cfg.window_cells**2 + 2 * (self.n_agents - 1)
-        low = np.zeros(n_obs, dtype=np.float32)
-        high = np.ones(n_obs, dtype=np.float32)
-        low[:2], high[:2] = -POSITION_CLIP, POSITION_CLIP
-        low[2:4] = -1.0
-        low[n_obs - 2 * (self.n_agents - 1) :] = -POSITION_CLIP
-        high[n_obs - 2 * (self.n_agents - 1) :] = POSITION_CLIP
+        low, high = self.layout.bounds()
         self.single_observation_space = spaces.Box(low, high, dtype=np.float32)
         if config.action_type == "discrete":
             self.single_action_space: spaces.Space = spaces.Discrete(9)
         else:
             self.single_action_space = spaces.Box(-1.0, 1.0, (2,), dtype=np.float32)
-        # The step's outputs, rewritten in place by each step and reset: the adapters read them
-        # and copy what they hand on, once.
-        self.obs = np.zeros((e, self.n_agents, n_obs), dtype=np.float32)
-        self.reward = np.zeros(e)
-        self.reward_parts = np.zeros((e, 3))
-        self.terminated = np.zeros(e, dtype=np.bool_)
-        self.truncated = np.zeros(e, dtype=np.bool_)
-        self._commands = np.zeros((e, self.n_agents, 2))
         # One episode runs serially: a parallel region would leave a worker spinning on the
         # other core for milliseconds after each call, and numba's OpenMP layer kills a forked
         # worker process (an AsyncVectorEnv's) that runs one after its parent has.
-        self._kernel = run_one if e == 1 else run_batch
-        st = self.state
-        # Every buffer the step edits lives as long as the engine, edited in place: the step
-        # reaches them through a table of their addresses, which this tuple keeps valid.
-        self._buffers = (
-            self._commands, st.device, st.on_station, st.clock, st.targets, st.found,
-            st.found_at_s, st.key, st.steps, st.done, self.grid_weights, self.particle_weights,
-            self.belief.mass, self.points, self.index_start, self.raster, self.coarse,
-            self.block_x, self.block_y, self.agent, self.obs, self.reward, self.reward_parts,
-            self.terminated, self.truncated,
-        )  # fmt: skip
-        self._table = buffer_table(self._buffers)
+        self._kernel = run_one if self.n_episodes == 1 else run_batch
+        # The step reaches state and params through a table of their addresses; the engine
+        # holds the arrays as long as it lives and edits them only in place.
+        self._table = buffer_table(self.state, self.params)
         self._step = self._dispatch_once
 
     def _dispatch_once(self, *args: Any) -> bool:
@@ -231,24 +208,39 @@ class SearchEngine:
 
     def __setstate__(self, state: dict[str, Any]) -> None:
         self.__dict__.update(state)
-        self._table = buffer_table(self._buffers)
+        self._table = buffer_table(self.state, self.params)
         self._step = self._dispatch_once
 
+    @property
+    def n_scenes(self) -> int:
+        return int(self.params.grid.shape[0])
+
     def reset(
-        self, mask: np.ndarray, rngs: np.random.Generator | Sequence[np.random.Generator]
+        self,
+        mask: np.ndarray,
+        rngs: np.random.Generator | Sequence[np.random.Generator],
+        scenes: np.ndarray | None = None,
     ) -> np.ndarray:
         """Start new episodes where ``mask`` (E,) is true; returns the obs (E, A, D) of all.
 
         ``rngs``: one generator for all, or one per episode (episode i draws from ``rngs[i]``
-        only, so a vector env and single envs seeded alike draw the same episodes).
+        only, so a vector env and single envs seeded alike draw the same episodes). ``scenes``
+        (E,): each episode's scene, instead of a uniform draw among them (where there are
+        several).
         """
         rows = np.flatnonzero(mask)
         s = self.state
+        n_scenes = len(self.clouds)
         for i in rows:
             rng = rngs if isinstance(rngs, np.random.Generator) else rngs[i]
-            v = int(rng.integers(len(self.clouds))) if len(self.clouds) > 1 else 0
+            if scenes is not None:
+                v = int(scenes[i])
+                if not 0 <= v < n_scenes:
+                    raise ValueError(f"scenes[{i}] = {v}: must be in [0, {n_scenes - 1}]")
+            else:
+                v = int(rng.integers(n_scenes)) if n_scenes > 1 else 0
             cloud = self.clouds[v]
-            self.variant[i] = v
+            s.scene[i] = v
             if self.joint is not None:
                 s.targets[i] = self.joint[v][rng.integers(self.joint[v].shape[0])]
             elif self.n_targets == 1:
@@ -256,9 +248,8 @@ class SearchEngine:
             else:
                 s.targets[i] = cloud[rng.choice(cloud.shape[0], self.n_targets, replace=False)]
             s.key[i] = np.uint64(rng.integers(0, 2**63))
-        reset_rows(self._table, self.params, rows, self.start_s, self.prior_particles,
-                   self.prior_cells, self.prior_coarse, self.variant)  # fmt: skip
-        return self.obs.copy()
+        reset_rows(self._table, self.kernel_params, rows)
+        return s.obs.copy()
 
     def commands(self, actions: np.ndarray) -> np.ndarray:
         """Actions, (E, A, 2) or (E, A) discrete, as velocity commands (E, A, 2) of float64, in
@@ -276,95 +267,77 @@ class SearchEngine:
                 raise ValueError(
                     f"action: must be in [0, 8] (8 headings, then hold), got {actions}"
                 )
-            return np.take(self.discrete_table, actions, axis=0, out=self._commands)
+            return np.take(self.discrete_table, actions, axis=0, out=self.state.commands)
         if actions.shape != (*shape, 2):
             raise ValueError(f"action: must have shape {(*shape, 2)}, got {actions.shape}")
-        self._commands[...] = actions
-        return self._commands
+        self.state.commands[...] = actions
+        return self.state.commands
 
     def advance(self, actions: np.ndarray) -> None:
-        """Step every episode in place; results stay in the engine's buffers."""
+        """Step every episode in place; results stay in the state's output fields."""
         self.run(self.commands(actions))
 
     def run(self, commands: np.ndarray) -> None:
         """Step every episode on velocity commands (E, A, 2), as :meth:`commands` gives them
         (their shape is not checked again); writing them into :attr:`command_buffer` first
         spares a copy."""
-        if commands is not self._commands:
-            self._commands[...] = commands
-        if not self._step(self._table, self.params):
-            raise ValueError(f"action: must be finite, got {self._commands.tolist()}")
+        if commands is not self.state.commands:
+            self.state.commands[...] = commands
+        if not self._step(self._table, self.kernel_params):
+            raise ValueError(f"action: must be finite, got {self.state.commands.tolist()}")
 
     @property
     def command_buffer(self) -> np.ndarray:
         """The (E, A, 2) float64 array the step reads its velocity commands from."""
-        return self._commands
+        return self.state.commands
 
     def info(self, rows: np.ndarray | slice = slice(None)) -> dict[str, np.ndarray]:
-        """Per-episode figures, arrays over ``rows``."""
+        """Every env's ``info`` (:data:`INFO_KEYS`), as arrays over the episodes ``rows``."""
         s = self.state
-        return {
-            "elapsed_s": s.clock[rows, 0].copy(),
-            "found": s.found[rows].all(axis=1),
-            "targets_found": s.found[rows].sum(axis=1),
-            "probability_of_success": s.clock[rows, 1].copy(),
-            "cost_usd": s.clock[rows, 2].copy(),
-            "area_swept_m2": s.clock[rows, 3].copy(),
-            "reward_time": self.reward_parts[rows, 0].copy(),
-            "reward_cost": self.reward_parts[rows, 1].copy(),
-            "reward_shaping": self.reward_parts[rows, 2].copy(),
-        }
+        # copies: the buffers are rewritten in place by the next step
+        found = s.found[rows]
+        clock, parts = np.array(s.clock[rows]), np.array(s.reward_parts[rows])
+        return dict(zip(INFO_KEYS, (
+            clock[:, Clock.ELAPSED_S], found.all(axis=1), found.sum(axis=1),
+            clock[:, Clock.POS], clock[:, Clock.COST_USD], clock[:, Clock.SWEPT_M2],
+            parts[:, RewardPart.TIME], parts[:, RewardPart.COST], parts[:, RewardPart.SHAPING],
+            np.array(s.found_at_s[rows]),  # inf until found
+        ), strict=True))  # fmt: skip
 
     def info_rows(self) -> list[dict[str, Any]]:
         """:meth:`info` of every episode as a dict of Python scalars, one per episode (what an
-        SB3 ``VecEnv`` hands on); written out key by key, a dict display being twice as fast
-        as ``dict(zip(...))`` at 64 episodes a step."""
-        s = self.state
-        targets_found = s.found.sum(axis=1)
-        return [
-            {
-                "elapsed_s": elapsed,
-                "found": found,
-                "targets_found": targets_found,
-                "probability_of_success": pos,
-                "cost_usd": cost,
-                "area_swept_m2": swept,
-                "reward_time": time_part,
-                "reward_cost": cost_part,
-                "reward_shaping": shaping_part,
-            }
-            for elapsed, found, targets_found, pos, cost, swept, time_part, cost_part,
-            shaping_part in zip(
-                s.clock[:, 0].tolist(), (targets_found == self.n_targets).tolist(),
-                targets_found.tolist(), s.clock[:, 1].tolist(), s.clock[:, 2].tolist(),
-                s.clock[:, 3].tolist(), self.reward_parts[:, 0].tolist(),
-                self.reward_parts[:, 1].tolist(), self.reward_parts[:, 2].tolist(),
-            )
-        ]  # fmt: skip
+        SB3 ``VecEnv`` or a single env hands on; ``found_at_s`` a tuple over the targets)."""
+        columns = [column.tolist() for column in self.info().values()]
+        columns[-1] = [tuple(row) for row in columns[-1]]
+        return [dict(zip(INFO_KEYS, row)) for row in zip(*columns)]
 
     def frame(self, e: int, tracks_m: Sequence[np.ndarray], show_targets: bool):  # noqa: ANN201
         """The viewer's picture of episode ``e`` (see :mod:`.viewer`); imported lazily."""
         from .viewer import Frame
 
-        ocean = build_ocean(self.scenario)
-        g = self.grid
         s = self.state
-        hours = s.clock[e, 0] / 3600.0
+        scene = int(s.scene[e])
+        ocean = build_ocean(self.scene_scenarios[scene])
+        raster = s.raster[e]
+        grid = self.params.grid[scene]
+        x0, y0, cell_m = grid[Grid.ORIGIN_X_M], grid[Grid.ORIGIN_Y_M], grid[Grid.CELL_M]
+        hours = s.clock[e, Clock.ELAPSED_S] / 3600.0
+        title = (
+            f"t = {hours:.1f} h   POS = {s.clock[e, Clock.POS]:.2f}   "
+            f"cost = ${s.clock[e, Clock.COST_USD]:,.0f}"
+        )
         return Frame(
             bathymetry_depth_m=ocean.depth_m,
             bathymetry_extent_m=ocean.extent_m,
-            belief=self.raster[e] / max(self.raster[e].sum(), 1e-300),
+            belief=raster / max(raster.sum(), 1e-300),
             belief_extent_m=(
-                g.origin_x_m,
-                g.origin_x_m + g.n_x * g.cell_m,
-                g.origin_y_m,
-                g.origin_y_m + g.n_y * g.cell_m,
-            ),  # fmt: skip
+                x0, x0 + raster.shape[0] * cell_m, y0, y0 + raster.shape[1] * cell_m
+            ),
             tracks_m=tuple(np.asarray(t).reshape(-1, 2) for t in tracks_m),
-            headings_rad=tuple(float(h) for h in s.device[e, :, 2]),
+            headings_rad=tuple(float(h) for h in s.device[e, :, Device.HEADING_RAD]),
             swath_widths_m=tuple(d.sensor.swath_width_m for d in self.device_specs),
             device_names=tuple(d.name for d in self.device_specs),
             targets_m=s.targets[e].copy() if show_targets else None,
             found=tuple(bool(f) for f in s.found[e]) if show_targets else (),
-            title=(f"t = {hours:.1f} h   POS = {s.clock[e, 1]:.2f}   cost = ${s.clock[e, 2]:,.0f}"),
+            title=title,
         )

@@ -25,12 +25,11 @@ from ..scenario import Scenario
 from .engine import SearchEngine
 from .render import Rendered
 from .search_env import make_config
-from .types import EnvConfig
+from .types import XY_M, Agent, Clock, EnvConfig
 
 __all__ = ["DEFAULT_FLEET", "MultiSearchEnv", "env_config", "make_engine"]
 
 DEFAULT_FLEET = ("rov", "auv", "sonar")  # the paper's three selected devices (§7.3, Table 2)
-_LEAVES_AT = 5  # AGENT_COLUMNS index of leaves_at_s
 
 
 def make_engine(
@@ -165,7 +164,8 @@ class MultiSearchEnv(Rendered, ParallelEnv):
         self.agents: list[str] = []
         self._index = {agent: i for i, agent in enumerate(self.possible_agents)}
         self._device_names = {a: d.name for a, d in zip(self.possible_agents, engine.device_specs)}
-        self._leaves_at_s = engine.agent[:, _LEAVES_AT].tolist()  # spent from then on
+        # spent from then on (one scene: one fleet's constants)
+        self._leaves_at_s = engine.params.agent[0, :, Agent.LEAVES_AT_S].tolist()
         # One space object per agent, so each can be seeded on its own.
         self.observation_spaces = {
             a: copy.deepcopy(engine.single_observation_space) for a in self.possible_agents
@@ -187,9 +187,7 @@ class MultiSearchEnv(Rendered, ParallelEnv):
         self._all = np.ones(1, dtype=bool)
         # episode 0's rows of the engine's buffers, which live as long as it: views made once
         st = engine.state
-        self._obs_row, self._parts_row = engine.obs[0], engine.reward_parts[0]
-        self._clock_row = st.clock[0]
-        self._found_row, self._found_at_row = st.found[0], st.found_at_s[0]
+        self._obs_row, self._clock_row = st.obs[0], st.clock[0]
         self._np_random: np.random.Generator | None = None
         self._next_leave_s = 0.0
         self._tracks: list[np.ndarray] = []
@@ -215,8 +213,8 @@ class MultiSearchEnv(Rendered, ParallelEnv):
         obs = self.engine.reset(self._all, self.np_random)[0]
         self.agents = self.possible_agents.copy()
         self._next_leave_s = min(self._leaves_at_s)  # the first device to be spent leaves then
-        self._tracks = [self.engine.state.device[0, :, :2].copy()]
-        infos = self._infos(self.agents, self._clock_row.tolist())
+        self._tracks = [self.engine.state.device[0, :, XY_M].copy()]
+        infos = self._infos(self.agents)
         return {a: obs[i] for i, a in enumerate(self.agents)}, infos
 
     def step(
@@ -236,13 +234,13 @@ class MultiSearchEnv(Rendered, ParallelEnv):
         engine = self.engine
         engine.run(self._commands_of(actions, acting))
         if self.render_mode is not None:
-            self._tracks.append(engine.state.device[0, :, :2].copy())
+            self._tracks.append(engine.state.device[0, :, XY_M].copy())
         rows = self._obs_row.copy()
-        reward = engine.reward.item(0)
-        terminated = engine.terminated.item(0)
-        truncated = engine.truncated.item(0)
-        clock = self._clock_row.tolist()
-        elapsed_s = clock[0]
+        st = engine.state
+        reward = st.reward.item(0)
+        terminated = st.terminated.item(0)
+        truncated = st.truncated.item(0)
+        elapsed_s = self._clock_row.item(Clock.ELAPSED_S)
         index, leaves_at_s = self._index, self._leaves_at_s
         if len(acting) == len(rows):
             observations = dict(zip(acting, rows))
@@ -262,7 +260,7 @@ class MultiSearchEnv(Rendered, ParallelEnv):
             truncations = {a: elapsed_s >= leaves_at_s[index[a]] for a in acting}
             self.agents = [a for a in acting if not truncations[a]]
             self._next_leave_s = min((leaves_at_s[index[a]] for a in self.agents), default=0.0)
-        return observations, rewards, terminations, truncations, self._infos(acting, clock)
+        return observations, rewards, terminations, truncations, self._infos(acting)
 
     def _commands_of(self, actions: Mapping[str, Any], acting: list[str]) -> np.ndarray:
         """The engine's velocity commands (1, A, 2) for ``actions``: one per live agent, nothing
@@ -334,24 +332,9 @@ class MultiSearchEnv(Rendered, ParallelEnv):
             " array together: give every agent's action the same type"
         )
 
-    def _infos(self, agents: list[str], clock: list[float]) -> dict[str, dict[str, Any]]:
-        """Per agent the team's figures; ``clock``: episode 0's clock row as a list."""
-        elapsed_s, pos, cost_usd, swept_m2, _ = clock
-        time_h, cost, shaping = self._parts_row.tolist()
-        # Python lists: K is small, and numpy's reductions cost more than they save here.
-        found = self._found_row.tolist()
-        team = {
-            "elapsed_s": elapsed_s,
-            "found": all(found),
-            "targets_found": sum(found),
-            "probability_of_success": pos,
-            "cost_usd": cost_usd,
-            "area_swept_m2": swept_m2,
-            "reward_time": time_h,
-            "reward_cost": cost,
-            "reward_shaping": shaping,
-            "found_at_s": tuple(self._found_at_row.tolist()),  # inf until found
-        }
+    def _infos(self, agents: list[str]) -> dict[str, dict[str, Any]]:
+        """Per agent the team's figures (the engine's info) and its device's name."""
+        team = self.engine.info_rows()[0]
         infos, names = {}, self._device_names
         for agent in agents:
             infos[agent] = info = team.copy()

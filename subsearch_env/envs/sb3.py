@@ -66,24 +66,25 @@ class EngineVecEnv(VecEnv):
         actions = np.asarray(self._actions)
         engine.advance(actions.reshape((self.n_episodes, agents) + actions.shape[1:]))
         # the step's outputs are read from the engine's buffers, copied once each
-        ended = engine.terminated | engine.truncated
+        s = engine.state
+        ended = s.terminated | s.truncated
         # One dict per episode from whole columns, then a copy per slot (a slot's dict is its
         # own: wrappers add keys): E A dicts of numpy scalars would cost more than the step.
         infos = engine.info_rows()
-        reward = engine.reward.astype(np.float32)
+        reward = s.reward.astype(np.float32)
         if agents > 1:
             infos = [dict(row) for row in infos for _ in range(agents)]
             reward, done = np.repeat(reward, agents), np.repeat(ended, agents)
         else:
             done = ended
         if not ended.any():
-            return engine.obs.reshape(self.num_envs, -1).copy(), reward, done, infos
-        obs = engine.obs.reshape(self.num_envs, -1)  # the ended episodes' last observations
+            return s.obs.reshape(self.num_envs, -1).copy(), reward, done, infos
+        obs = s.obs.reshape(self.num_envs, -1)  # the ended episodes' last observations
         for slot in np.flatnonzero(done):
             e = slot // agents
             infos[slot]["terminal_observation"] = obs[slot].copy()
             infos[slot]["TimeLimit.truncated"] = bool(
-                engine.truncated[e] and not engine.terminated[e]
+                s.truncated[e] and not s.terminated[e]
             )
         return self._reset_rows(ended), reward, done, infos
 

@@ -12,7 +12,7 @@ from ..config import from_mapping
 from ..scenario import Scenario
 from .engine import SearchEngine
 from .render import Rendered
-from .types import EnvConfig
+from .types import XY_M, EnvConfig
 
 __all__ = ["SubSearchEnv", "make_config"]
 
@@ -41,11 +41,24 @@ class SubSearchEnv(Rendered, gym.Env):
     ``Discrete(9)``, headings N, NE, E, SE, S, SW, W, NW at cruise speed, then 8 = hold.
 
     ## Observation Space
-    ``Box`` of 7 + C^2 + w^2 float32 values: the device's position relative to the belief
-    grid's centre in grid half-extents (clipped to [-20, 20]), sin and cos of its heading, speed
-    fraction, fraction of its time left, and the probability of success so far; then a C x C
-    coarse map of the whole belief, and a w x w window of the belief grid around the device,
-    both relative to the densest coarse block (in [0, 1]). Nothing about the true position.
+    ``Box`` of D = 7 + C^2 + w^2 float32 values (C = ``observation.coarse_cells``, default 12;
+    w = ``observation.window_cells``, default 9: D = 232), laid out by
+    :class:`~subsearch_env.envs.types.ObsLayout` (``layout.own``, ``.coarse``, ``.window``):
+
+    | index             | observation                                | min | max | unit     |
+    |-------------------|--------------------------------------------|-----|-----|----------|
+    | 0 (``Own.X``)     | position north of the belief grid's centre | -20 | 20  | half-ext |
+    | 1 (``Own.Y``)     | position east of the belief grid's centre  | -20 | 20  | half-ext |
+    | 2, 3              | sin, cos of the heading (from north)       | -1  | 1   |          |
+    | 4 (``Own.SPEED``) | speed                                      | 0   | 1   | cruise   |
+    | 5                 | time left: endurance or life support       | 0   | 1   | fraction |
+    | 6 (``Own.POS``)   | probability of success so far              | 0   | 1   |          |
+    | 7 .. 7+C^2-1      | coarse map of the whole belief, row-major  | 0   | 1   | top = 1  |
+    | 7+C^2 .. D-1      | w x w belief cells around the device       | 0   | 1   | top = 1  |
+
+    A half-extent (half-ext) is half the belief grid's longer side; cruise: cruise speed. The
+    maps are each block's (cell's, scaled to a block) mass over the densest block's. Nothing
+    about the true position.
 
     ## Rewards
     Each step costs its duration in hours plus ``cost_weight_per_kusd`` times the device's
@@ -110,31 +123,19 @@ class SubSearchEnv(Rendered, gym.Env):
         action = np.asarray(action)
         engine = self.engine
         engine.advance(action.reshape((1, 1) + action.shape))  # the engine's (E, A[, 2]) layout
+        s = engine.state
         if self.render_mode is not None:
-            self._track.append(tuple(engine.state.device[0, 0, :2]))
+            self._track.append(tuple(s.device[0, 0, XY_M]))
         return (
-            engine.obs[0, 0].copy(),
-            engine.reward.item(0),
-            engine.terminated.item(0),
-            engine.truncated.item(0),
+            s.obs[0, 0].copy(),
+            s.reward.item(0),
+            s.terminated.item(0),
+            s.truncated.item(0),
             self._info(),
         )
 
     def _info(self) -> dict[str, Any]:
-        s = self.engine.state
-        elapsed_s, pos, cost_usd, swept_m2, _ = s.clock[0].tolist()
-        time_h, cost, shaping = self.engine.reward_parts[0].tolist()
-        return {
-            "elapsed_s": elapsed_s,
-            "found": s.found.item(0),
-            "targets_found": int(s.found.item(0)),
-            "probability_of_success": pos,
-            "cost_usd": cost_usd,
-            "area_swept_m2": swept_m2,
-            "reward_time": time_h,
-            "reward_cost": cost,
-            "reward_shaping": shaping,
-        }
+        return self.engine.info_rows()[0]
 
     def _tracks_m(self) -> list[np.ndarray]:
         return [np.array(self._track)]

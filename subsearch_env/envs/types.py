@@ -1,16 +1,58 @@
-"""Configs and batch-first state of the search episode (shapes in comments, B = envs)."""
+"""The search episode's data, declared once (gymnax's ``EnvState``/``EnvParams``).
+
+- :class:`EnvState`: what the compiled step reads and writes, one row per episode (E), with A
+  devices and K targets each; the step's inputs (commands) and outputs (obs, reward, ...) too.
+- :class:`EnvParams`: the scenes an engine's episodes are drawn from, one row per scene (S):
+  a scene is a scenario (its belief grid, Monte Carlo cloud and priors) with a fleet (its
+  devices' constants). Each episode reads the row ``EnvState.scene`` names, so every episode
+  (every vector slot) can search its own sea with its own devices and its own belief.
+- :class:`KernelParams`: the scalars every scene shares (the env's config).
+- The named columns of the 2-d tables (:class:`Clock`, :class:`Device`, :class:`Agent`,
+  :class:`Grid`, :class:`Budget`, :class:`RewardPart`) and the observation's layout
+  (:class:`Own`, :class:`ObsLayout`).
+
+Each array field is annotated with its dtype and shape (:func:`array`); the buffer table the
+step is called with, its views in compiled code, allocation and pickling all follow from these
+declarations (``envs.core``), so no list of buffers is kept by hand anywhere else. Shape
+symbols: E episodes, A devices, K targets, S scenes, N particles of a scene's cloud, X and Y
+cells of the belief grid, C coarse blocks a side, C1 = C + 1, M index cells + 1, D the
+observation's length; a column enum stands for its number of columns.
+"""
 
 from __future__ import annotations
 
+import typing
 from dataclasses import dataclass, field
-from typing import Literal, NamedTuple
+from enum import IntEnum
+from typing import Annotated, Any, Literal, NamedTuple
 
 import numpy as np
 
-from ..config import Config, bounded
+from ..config import Config, ConfigError, bounded
 from ..search.belief import BeliefConfig
 
-__all__ = ["EnvConfig", "EnvState", "KernelParams", "ObservationConfig", "RewardConfig"]
+__all__ = [
+    "Agent",
+    "ArraySpec",
+    "Budget",
+    "Clock",
+    "Device",
+    "EnvConfig",
+    "EnvParams",
+    "EnvState",
+    "Grid",
+    "KernelParams",
+    "ObsLayout",
+    "ObservationConfig",
+    "Own",
+    "RewardConfig",
+    "RewardPart",
+    "XY_M",
+    "allocate",
+    "array_specs",
+]
+
+POSITION_CLIP = 20.0  # observed positions, in grid half-extents: room for the transit
 
 
 @dataclass(frozen=True)
@@ -37,8 +79,6 @@ class ObservationConfig(Config):
 
     def validate(self) -> None:
         if self.window_cells % 2 == 0:
-            from ..config import ConfigError
-
             raise ConfigError(f"window_cells = {self.window_cells}: must be odd")
 
 
@@ -58,20 +98,150 @@ class EnvConfig(Config):
     life_support_h: float = bounded(72.0, gt=0.0)  # paper Table 1
 
 
+# --- the columns of the step's tables -----------------------------------------------------
+
+
+class Device(IntEnum):
+    """``EnvState.device[e, a]``: where a device is and how it moves."""
+
+    X_M = 0  # north of the host ship
+    Y_M = 1  # east of the host ship
+    HEADING_RAD = 2  # from north, clockwise
+    SPEED_MPS = 3
+
+
+XY_M = slice(Device.X_M, Device.Y_M + 1)  # a device's position (x, y) in its row
+
+
+class Clock(IntEnum):
+    """``EnvState.clock[e]``: the episode's mission clock and running totals."""
+
+    ELAPSED_S = 0  # mission clock: from the host ship starting to deploy
+    POS = 1  # probability of success so far
+    COST_USD = 2
+    SWEPT_M2 = 3
+    UNBILLED_S = 4  # time before the first device is on station, billed with the first step
+
+
+class RewardPart(IntEnum):
+    """``EnvState.reward_parts[e]``: the step's reward, term by term."""
+
+    TIME = 0  # minus the step's hours
+    COST = 1  # minus cost weight x the step's cost in k$
+    SHAPING = 2  # the potential-based shaping term
+
+
+class Agent(IntEnum):
+    """``EnvParams.agent[s, a]``: a device's constants, as the compiled step reads them."""
+
+    SPEED_MPS = 0  # cruise speed
+    TURN_RATE_RPS = 1
+    SWATH_WIDTH_M = 2
+    HOURLY_COST_USD = 3
+    READY_AT_S = 4  # on station: launch and descent done
+    LEAVES_AT_S = 5  # spent: endurance over
+    SENSOR_MODEL = 6  # ``search.sensors`` model code
+    SENSOR_REACH_M = 7
+    SENSOR_PD = 8
+    SENSOR_HAZARD_M2 = 9
+
+
+class Grid(IntEnum):
+    """``EnvParams.grid[s]``: a scene's belief grid (its X x Y cells are every scene's)."""
+
+    ORIGIN_X_M = 0
+    ORIGIN_Y_M = 1
+    CELL_M = 2
+    HALF_EXTENT_M = 3  # the observation's unit of position
+
+
+class Budget(IntEnum):
+    """``EnvParams.budget[s]``: a scene's clock limits and its fixed cost."""
+
+    HORIZON_S = 0  # life support left after the loss: the clock's end
+    START_S = 1  # the mission clock when the first device is on station
+    INITIAL_COST_USD = 2  # every device's cost until then
+
+
+# --- array declarations --------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class ArraySpec:
+    """A field's dtype, shape (symbols, ints or column enums) and value at allocation."""
+
+    dtype: type
+    shape: tuple[Any, ...]
+    fill: float = 0.0
+
+    @property
+    def ndim(self) -> int:
+        return len(self.shape)
+
+    def resolve(self, sizes: dict[str, int]) -> tuple[int, ...]:
+        """The concrete shape for the given sizes of the symbols."""
+        return tuple(
+            len(s) if isinstance(s, type) else s if isinstance(s, int) else sizes[s]
+            for s in self.shape
+        )
+
+
+def array(dtype: type, *shape: Any, fill: float = 0.0) -> Any:
+    """The annotation of an array field: ``np.ndarray`` carrying its :class:`ArraySpec`."""
+    return Annotated[np.ndarray, ArraySpec(dtype, shape, fill)]
+
+
+f8, f4, i8, u8, b1 = np.float64, np.float32, np.int64, np.uint64, np.bool_
+
+
+class EnvState(NamedTuple):
+    """Mutable, batch-first state of E episodes (the compiled step edits it in place)."""
+
+    commands: array(f8, "E", "A", 2)  # in: velocity commands, cruise speeds (north, east)
+    device: array(f8, "E", "A", Device)
+    on_station: array(b1, "E", "A")  # the device's sensor has looked since deployment
+    clock: array(f8, "E", Clock)
+    targets: array(f8, "E", "K", 2)  # the true resting positions (never observed)
+    found: array(b1, "E", "K")
+    found_at_s: array(f8, "E", "K", fill=np.inf)  # the mission clock of each find
+    key: array(u8, "E")  # per-episode key of the detection draws
+    steps: array(i8, "E")  # decisions taken this episode
+    done: array(b1, "E", fill=True)  # nothing to step before a reset
+    scene: array(i8, "E")  # the episode's row of EnvParams
+    particle_weights: array(f8, "E", "N")  # particle belief, unnormalised; (E, 1) for a grid
+    mass: array(f8, "E", fill=1.0)  # the belief's total weight Z
+    raster: array(f8, "E", "X", "Y")  # cell masses: a grid belief's weights themselves
+    coarse: array(f8, "E", "C", "C")  # unnormalised mass of each coarse block
+    obs: array(f4, "E", "A", "D")  # out
+    reward: array(f8, "E")  # out: the team's
+    reward_parts: array(f8, "E", RewardPart)  # out
+    terminated: array(b1, "E")  # out: every target found
+    truncated: array(b1, "E")  # out: out of time (life support, or every device spent)
+
+
+class EnvParams(NamedTuple):
+    """The S scenes of an engine, read-only to the step (one row each)."""
+
+    grid: array(f8, "S", Grid)
+    budget: array(f8, "S", Budget)
+    agent: array(f8, "S", "A", Agent)
+    points: array(f8, "S", "N", 2)  # particle positions, sorted by index cell; (S, 0, 2): grid
+    index_start: array(i8, "S", "M")  # first particle of each index cell; (S, 1): grid
+    prior_particles: array(f8, "S", "N")  # particle belief's prior weights; (S, 1): grid
+    prior_cells: array(f8, "S", "X", "Y")  # each scene's prior cell masses
+    prior_coarse: array(f8, "S", "C", "C")  # their coarse blocks
+    block_x: array(i8, "C1")  # first fine row of each coarse block, then X
+    block_y: array(i8, "C1")
+
+
 class KernelParams(NamedTuple):
-    """The scalars of the step kernel (scalars only: cheap to pass into numba)."""
+    """The scalars of the step that every scene shares (scalars only: cheap to pass in)."""
 
     interval_s: float
     sub_steps: int
-    horizon_s: float  # life support left after the loss
-    initial_cost_usd: float  # all devices' cost until the first is on station
     cost_weight_per_kusd: float
     shaping_scale: float
     shaping_gamma: float
-    grid_x0_m: float
-    grid_y0_m: float
-    cell_m: float
-    half_extent_m: float
     coarse_cells: int
     window_cells: int
     subsamples: int
@@ -79,30 +249,69 @@ class KernelParams(NamedTuple):
     index_split: int  # particle belief: index cells per cell axis
 
 
-@dataclass(frozen=True, eq=False)
-class EnvState:
-    """Mutable, batch-first state of E episodes of A devices and K targets (kernels edit it)."""
+def array_specs(table: type) -> dict[str, ArraySpec]:
+    """The :class:`ArraySpec` of each field of ``table`` (EnvState or EnvParams), in order."""
+    hints = typing.get_type_hints(table, include_extras=True)
+    return {name: hints[name].__metadata__[0] for name in table._fields}
 
-    device: np.ndarray  # (E, A, 4) x_m, y_m, heading_rad, speed_mps
-    on_station: np.ndarray  # (E, A) bool: the device's sensor has looked since deployment
-    clock: np.ndarray  # (E, 5) elapsed_s, pos, cost_usd, swept_m2, unbilled_s
-    targets: np.ndarray  # (E, K, 2) the true resting positions (never observed)
-    found: np.ndarray  # (E, K) bool
-    found_at_s: np.ndarray  # (E, K) mission clock of each find, inf until then
-    key: np.ndarray  # (E,) uint64 per-episode key of the detection draws
-    steps: np.ndarray  # (E,) int64 decisions taken this episode
-    done: np.ndarray  # (E,) bool
+
+def allocate(table: type, sizes: dict[str, int], **given: np.ndarray) -> Any:
+    """A ``table`` of fresh arrays at their declared fill, the ``given`` ones checked instead."""
+    arrays = {}
+    for name, spec in array_specs(table).items():
+        if name in given:
+            a = given[name]
+            if a.dtype != spec.dtype or a.ndim != spec.ndim or not a.flags.c_contiguous:
+                raise ValueError(f"{name}: must be a C-contiguous {spec.ndim}-d {spec.dtype}")
+            arrays[name] = a
+        else:
+            arrays[name] = np.full(spec.resolve(sizes), spec.fill, dtype=spec.dtype)
+    return table(**arrays)
+
+
+# --- the observation -----------------------------------------------------------------------
+
+
+class Own(IntEnum):
+    """A device's own features, the observation's first columns."""
+
+    X = 0  # north of the grid's centre, grid half-extents, clipped to +-POSITION_CLIP
+    Y = 1  # east of the grid's centre, likewise
+    SIN_HEADING = 2
+    COS_HEADING = 3
+    SPEED = 4  # fraction of cruise speed
+    TIME_LEFT = 5  # fraction of the device's time left (endurance or life support)
+    POS = 6  # the team's probability of success so far
+
+
+class ObsLayout(NamedTuple):
+    """Where each part of a device's observation lies: ``obs[..., layout.coarse]``."""
+
+    own: slice  # (len(Own),) the device's own features, Own columns
+    coarse: slice  # (C * C,) the coarse map of the whole belief, row-major, in [0, 1]
+    window: slice  # (w * w,) the belief's fine cells around the device, row-major, in [0, 1]
+    teammates: slice  # (2 (A - 1),) teammates' positions (x, y) in fleet order, as Own.X/Y
+    coarse_cells: int  # C
+    window_cells: int  # w
+    size: int  # D
 
     @classmethod
-    def empty(cls, n_episodes: int, n_agents: int, n_targets: int) -> EnvState:
+    def of(cls, coarse_cells: int, window_cells: int, n_agents: int = 1) -> ObsLayout:
+        own = len(Own)
+        window = own + coarse_cells * coarse_cells
+        teammates = window + window_cells * window_cells
+        size = teammates + 2 * (n_agents - 1)
         return cls(
-            device=np.zeros((n_episodes, n_agents, 4)),
-            on_station=np.zeros((n_episodes, n_agents), dtype=np.bool_),
-            clock=np.zeros((n_episodes, 5)),
-            targets=np.zeros((n_episodes, n_targets, 2)),
-            found=np.zeros((n_episodes, n_targets), dtype=np.bool_),
-            found_at_s=np.full((n_episodes, n_targets), np.inf),
-            key=np.zeros(n_episodes, dtype=np.uint64),
-            steps=np.zeros(n_episodes, dtype=np.int64),
-            done=np.ones(n_episodes, dtype=np.bool_),  # nothing to step before a reset
-        )
+            slice(0, own), slice(own, window), slice(window, teammates), slice(teammates, size),
+            coarse_cells, window_cells, size,
+        )  # fmt: skip
+
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """(low, high) float32 of every entry: maps in [0, 1], positions clipped."""
+        low = np.zeros(self.size, dtype=np.float32)
+        high = np.ones(self.size, dtype=np.float32)
+        for position in (Own.X, Own.Y):
+            low[position], high[position] = -POSITION_CLIP, POSITION_CLIP
+        low[Own.SIN_HEADING], low[Own.COS_HEADING] = -1.0, -1.0
+        low[self.teammates], high[self.teammates] = -POSITION_CLIP, POSITION_CLIP
+        return low, high

@@ -79,8 +79,9 @@ class SubSearchVectorEnv(VectorEnv):
             actions = np.where(restart, 8, np.asarray(actions))
         engine = self.engine
         engine.advance(_one_device(actions))
-        reward = engine.reward.copy()
-        terminated, truncated = engine.terminated.copy(), engine.truncated.copy()
+        s = engine.state
+        reward = s.reward.copy()
+        terminated, truncated = s.terminated.copy(), s.truncated.copy()
         # One copy of the observations a step, the reset's where episodes restart: at 1,024
         # envs a copy is ~1 MB, which malloc may map afresh page by page, and two made the
         # searching benchmark ~1.35x slower.
@@ -90,6 +91,6 @@ class SubSearchVectorEnv(VectorEnv):
             terminated[restart] = False
             truncated[restart] = False
         else:
-            obs = engine.obs[:, 0].copy()
+            obs = s.obs[:, 0].copy()
         self._needs_reset = terminated | truncated
         return obs, reward, terminated, truncated, engine.info()
