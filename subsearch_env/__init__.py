@@ -1,6 +1,6 @@
 """subsearch: Gymnasium and PettingZoo environments for finding a lost submersible."""
 
-from . import _numba_cache  # noqa: F401 - before any kernel: stamps caches with all sources
+from . import _numba_cache  # noqa: F401 - before any kernel: stamps caches with their imports
 from .config import ConfigError
 from .drift import DriftResult, simulate_drift
 from .registration import register_envs

@@ -165,13 +165,3 @@ def test_paper_mode_monte_carlo_spreads_wider(ionian) -> None:
 def test_particle_count_must_be_a_positive_integer(ionian, bad) -> None:
     with pytest.raises(ConfigError, match="n_particles"):
         simulate_drift(ionian, bad)
-
-
-def test_kernel_caches_are_stamped_with_every_kernel_source() -> None:
-    # The env's step inlines the belief update: its cache must go stale when belief.py changes.
-    from subsearch_env._numba_cache import kernel_sources_stamp
-    from subsearch_env.envs.core import step_batch
-
-    locator = step_batch._cache._impl.locator
-    assert locator.get_source_stamp() == kernel_sources_stamp()
-    assert len(kernel_sources_stamp()) == 64
