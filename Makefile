@@ -4,8 +4,9 @@
 VENV ?= .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
+WARM := $(VENV)/.warm
 
-.PHONY: demo test lint clean
+.PHONY: demo test warm lint clean
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || python3 -m venv $(VENV)
@@ -13,10 +14,18 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install -q -e ".[dev]"
 	touch $(STAMP)
 
-demo: $(STAMP)
+# Compiles the numba kernels once with a progress line (minutes cold; numba's cache keeps
+# them), so that the first run does not sit silent. Again only after an edit of the package.
+$(WARM): $(STAMP) $(shell find subsearch_env -name '*.py')
+	$(PY) -m subsearch_env.warmup
+	touch $(WARM)
+
+warm: $(WARM)
+
+demo: $(WARM)
 	$(VENV)/bin/subsearch demo --out runs/demo
 
-test: $(STAMP)
+test: $(WARM)
 	$(PY) -m pytest
 
 lint: $(STAMP)

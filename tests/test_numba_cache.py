@@ -129,3 +129,13 @@ def test_an_edit_of_a_callee_restamps_its_callers_and_nothing_else(fake_package)
     assert after["top.py"] != before["top.py"]  # top -> physics.callee -> shared
     assert after["unrelated.py"] == before["unrelated.py"]
     assert after["late.py"] == before["late.py"]
+
+
+def test_the_warm_up_says_what_it_did_on_stderr(capsys) -> None:
+    from subsearch_env.warmup import warm_kernels
+
+    assert warm_kernels(progress=False) >= 0.0
+    assert capsys.readouterr().err == ""
+    warm_kernels()  # everything is loaded in this process now: nothing to compile
+    err = capsys.readouterr().err
+    assert err.startswith("numba kernels ready (cached) in ") and err.count("\n") == 1
