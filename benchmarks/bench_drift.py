@@ -1,10 +1,19 @@
 """Drift Monte Carlo speed: particle-steps/s, 100,000 particles to rest, 1,000,000 in memory.
 
     python benchmarks/bench_drift.py [--repeats 7] [--scenario ionian]
+    python benchmarks/bench_drift.py --opendrift [--particles 20000] [--repeats 3]
 
 Prints medians over repeats measured in this one run (the machines are shared and noisy), the
 peak resident memory of a separate process that drifts 1,000,000 particles without
 trajectories, and the accuracy those speeds come at: touchdown points against solve_ivp.
+
+``--opendrift`` instead times OpenDrift's ``OceanDrift`` (``pip install -e ".[opendrift]"``)
+against our Monte Carlo in turns, in this one process, on comparable work: the same particles
+released at the same places and depths, the same time step, as many steps as ours take on
+average to rest, under the scenario's wind and surface current as constant fields, with a
+random walk each step (ours draws white noise each step). OpenDrift's physics is simpler (the
+elements are advected and sink at a constant speed; ours integrate drag, added mass and the
+density profile), so the ratio measures the engines, not the models.
 """
 
 from __future__ import annotations
@@ -71,12 +80,93 @@ def touchdown_errors(scenario: Scenario, n: int = 12) -> list[float]:
     return errors
 
 
+def _opendrift_rate(scenario: Scenario, ours, steps: int) -> float:  # noqa: ANN001 - DriftResult
+    """Particle-steps/s of OceanDrift on ``ours``' release: ``steps`` steps of the scenario's dt."""
+    import logging
+    from datetime import datetime, timedelta
+
+    from opendrift.models.oceandrift import OceanDrift
+    from opendrift.readers.reader_constant import Reader
+
+    sea, dt_s = scenario.sea, scenario.integration.dt_s
+    current, wind = sea.current, sea.wind
+    toward, wind_from = np.radians(current.toward_deg), np.radians(wind.from_deg)
+    release, final = ours.release_m, ours.final_m
+    rested = np.isfinite(ours.time_to_rest_s)
+    sink_mps = float(np.mean(final[rested, 2] - release[rested, 2]) / (steps * dt_s))
+    frame = build_ocean(scenario).frame
+    lat, lon = frame.to_latlon(release[:, 0], release[:, 1])
+    model = OceanDrift(loglevel=logging.CRITICAL)
+    model.set_config("general:use_auto_landmask", False)
+    model.add_reader(
+        Reader(
+            {  # OpenDrift's x is east, y north
+                "x_sea_water_velocity": current.speed_mps * float(np.sin(toward)),
+                "y_sea_water_velocity": current.speed_mps * float(np.cos(toward)),
+                "x_wind": -wind.speed_10m_mps * float(np.sin(wind_from)),
+                "y_wind": -wind.speed_10m_mps * float(np.cos(wind_from)),
+                "land_binary_mask": 0,
+                "horizontal_diffusivity": 0.1,  # m^2/s: a random walk each step
+                # below every element at the end, so that all n stay active for all the steps
+                "sea_floor_depth_below_sea_level": float(final[:, 2].max()) + 1000.0,
+            }
+        )
+    )
+    model.seed_elements(
+        lon=lon, lat=lat, z=-release[:, 2], time=datetime(2026, 1, 1), terminal_velocity=-sink_mps
+    )
+    duration = timedelta(seconds=steps * dt_s)
+    start = time.perf_counter()
+    model.run(duration=duration, time_step=dt_s, time_step_output=duration)
+    wall_s = time.perf_counter() - start
+    if model.num_elements_active() != ours.n_particles:
+        raise RuntimeError("OpenDrift deactivated elements: its particle-steps are not n x steps")
+    return ours.n_particles * model.steps_calculation / wall_s
+
+
+def opendrift_report(scenario: Scenario, n: int, repeats: int) -> dict:
+    """Ours and OpenDrift in turns on the same n particles; medians of particle-steps/s."""
+    try:
+        import opendrift
+    except ImportError as exc:
+        raise SystemExit(
+            f"--opendrift needs OpenDrift: pip install -e '.[opendrift]' ({exc})"
+        ) from None
+    simulate_drift(scenario, 100, 0)  # compiles, or loads the cached machine code
+    ours_rates, theirs_rates = [], []
+    for repeat in range(repeats):
+        ours = simulate_drift(scenario, n, repeat)
+        ours_rates.append(ours.particle_steps / ours.wall_s)
+        steps = round(ours.particle_steps / n)
+        theirs_rates.append(_opendrift_rate(scenario, ours, steps))
+    ratios = [a / b for a, b in zip(ours_rates, theirs_rates)]
+    return {
+        "machine": f"{platform.machine()}, {numba.get_num_threads()} numba threads",
+        "scenario": scenario.name,
+        "particles": n,
+        "steps_per_particle": steps,
+        "dt_s": scenario.integration.dt_s,
+        "opendrift_version": opendrift.__version__,
+        "ours_particle_steps_per_s_median": f"{statistics.median(ours_rates) / 1e6:.2f} M",
+        "opendrift_particle_steps_per_s_median": f"{statistics.median(theirs_rates) / 1e6:.3f} M",
+        "ours_over_opendrift_median": round(statistics.median(ratios), 1),
+        "ours_over_opendrift_all": [round(r, 1) for r in ratios],
+    }
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--repeats", type=int, default=7)
     parser.add_argument("--scenario", default="ionian")
+    parser.add_argument(
+        "--opendrift", action="store_true", help="time OpenDrift's OceanDrift beside ours"
+    )
+    parser.add_argument("--particles", type=int, default=20_000, help="for --opendrift")
     args = parser.parse_args()
     scenario = load_scenario(args.scenario)
+    if args.opendrift:
+        print(json.dumps(opendrift_report(scenario, args.particles, args.repeats), indent=2))
+        return
 
     compile_start = time.perf_counter()
     simulate_drift(scenario, 100, 0)  # compiles, or loads the cached machine code
