@@ -165,6 +165,8 @@ def main() -> None:
     args = parser.parse_args()
     scenario = load_scenario(args.scenario)
     if args.opendrift:
+        if args.particles < 1 or args.repeats < 1:
+            parser.error("--particles and --repeats: must be integers >= 1")
         print(json.dumps(opendrift_report(scenario, args.particles, args.repeats), indent=2))
         return
 
