@@ -43,8 +43,15 @@ def _cache_looks_stale(kernels: list[Dispatcher]) -> bool:
     """
     any_valid = False
     for kernel in kernels:
-        cache_file = getattr(getattr(kernel, "_cache", None), "_cache_file", None)
-        if cache_file is None or not os.path.exists(cache_file._index_path):
+        cache = getattr(kernel, "_cache", None)
+        if not hasattr(cache, "_impl"):
+            continue  # numba's NullCache: a kernel compiled without cache=True
+        # numba's private cache files: where a numba version lacks them, the timer decides
+        cache_file = getattr(cache, "_cache_file", None)
+        index_path = getattr(cache_file, "_index_path", None)
+        if index_path is None or not hasattr(cache_file, "_load_index"):
+            return False
+        if not os.path.exists(index_path):
             continue  # not cached, or inlined into its callers and never compiled alone
         if not cache_file._load_index():
             return True
