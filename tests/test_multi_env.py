@@ -200,7 +200,7 @@ def test_several_targets_are_one_joint_sample_of_the_convoy_cloud() -> None:
         drawn = env.engine.state.targets[0]
         assert np.any(np.all(np.isclose(joint, drawn), axis=(1, 2)))
     assert env.engine.cloud_xy.shape == (joint.shape[0] * 3, 2)  # the prior: the pooled cloud
-    prior = env.engine.prior_cells[0]
+    prior = env.engine.params.prior_cells[0]
     assert prior.sum() == pytest.approx(1.0)
     off = multi_search_v0.parallel_env(n_targets=3, convoy={"interaction": False}, **FAST)
     assert not np.array_equal(off.engine.joint[0], joint)

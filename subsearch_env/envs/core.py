@@ -544,6 +544,8 @@ def reset_rows(table: np.ndarray, p: KernelParams, rows: np.ndarray) -> None:
         s.found_at_s[e] = np.inf
         s.steps[e] = 0
         s.done[e] = False
+        s.reward[e] = 0.0  # a reset's info shows no step's reward
+        s.reward_parts[e] = 0.0
         if p.particles:
             s.particle_weights[e] = q.prior_particles[sc]
         s.raster[e] = q.prior_cells[sc]
