@@ -20,7 +20,6 @@ import os
 import signal
 import time
 from collections import deque
-from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from types import FrameType
@@ -32,6 +31,10 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import VecEnv
 from tqdm import tqdm
 
+from baselines import Policy
+
+from .runner import EpisodeOutcomes, agents_per_episode, episodes_per_batch, run_episodes
+
 __all__ = [
     "Checkpointer",
     "EpisodeStats",
@@ -40,8 +43,8 @@ __all__ = [
     "ProgressBar",
     "StopOnSignal",
     "agents_per_episode",
+    "held_out",
     "latest_checkpoint",
-    "run_episodes",
     "save_atomic",
 ]
 
@@ -66,48 +69,31 @@ class EvalResult:
     success_rate: float
     mean_pos: float  # probability of success at the episode's end
 
+    @classmethod
+    def of(cls, outcomes: EpisodeOutcomes, timesteps: int = 0) -> EvalResult:
+        """The means of the runner's outcomes (on a multi-device env: the team's figures)."""
+        time_h = outcomes.time_s / 3600.0
+        found = outcomes.found
+        return cls(
+            timesteps=timesteps,
+            episodes=outcomes.episodes,
+            # unshaped: the objective itself, comparable across shaping settings
+            mean_return=float(outcomes.unshaped_return.mean()),
+            mean_time_h=float(time_h.mean()),
+            mean_time_to_find_h=float(time_h[found].mean()) if found.any() else math.nan,
+            success_rate=float(found.mean()),
+            mean_pos=float(outcomes.pos.mean()),
+        )
 
-def agents_per_episode(venv: VecEnv) -> int:
-    """SB3 envs per episode of ``venv``: the devices of a multi-device env, else 1."""
-    return int(getattr(venv.unwrapped, "n_agents", 1))
 
-
-def run_episodes(
-    predict: Callable[[np.ndarray], np.ndarray], venv: VecEnv, seed: int, timesteps: int = 0
-) -> EvalResult:
-    """Run one episode in each env of ``venv`` (seeded ``seed + i``) with ``predict(obs)``.
+def held_out(policy: Policy, venv: VecEnv, seed: int, timesteps: int = 0) -> EvalResult:
+    """One deterministic episode per episode of ``venv`` (seeded ``seed + e``), by the runner.
 
     On a multi-device env one episode per A envs (its devices' slots, which end together and
     share the team's figures): the means are over episodes, of the team's figures.
     """
-    venv.seed(seed)
-    obs = venv.reset()
-    agents = agents_per_episode(venv)
-    n = venv.num_envs // agents
-    done = np.zeros(n, dtype=bool)
-    ret = np.zeros(n)
-    time_h = np.zeros(n)
-    found = np.zeros(n, dtype=bool)
-    pos = np.zeros(n)
-    while not done.all():
-        obs, _, dones, infos = venv.step(predict(obs))
-        dones, infos = dones[::agents], infos[::agents]  # an episode's first slot: the team's
-        # unshaped: the objective itself, comparable across shaping settings
-        ret += np.where(done, 0.0, [i["reward_time"] + i["reward_cost"] for i in infos])
-        for i in np.flatnonzero(dones & ~done):
-            time_h[i] = infos[i]["elapsed_s"] / 3600.0
-            found[i] = infos[i]["found"]
-            pos[i] = infos[i]["probability_of_success"]
-        done |= dones
-    return EvalResult(
-        timesteps=timesteps,
-        episodes=n,
-        mean_return=float(ret.mean()),
-        mean_time_h=float(time_h.mean()),
-        mean_time_to_find_h=float(time_h[found].mean()) if found.any() else math.nan,
-        success_rate=float(found.mean()),
-        mean_pos=float(pos.mean()),
-    )
+    seeds = range(seed, seed + episodes_per_batch(venv))
+    return EvalResult.of(run_episodes(venv, policy, seeds), timesteps)
 
 
 class ProgressBar(BaseCallback):
@@ -248,12 +234,7 @@ class HeldOutEval(BaseCallback):
     def evaluate(self) -> EvalResult:
         """Evaluate now, log to ``eval/``, save the history and (if better) the best model."""
         started = time.perf_counter()
-        result = run_episodes(
-            lambda obs: self.model.predict(obs, deterministic=True)[0],
-            self.eval_venv,
-            self.seed,
-            self.num_timesteps,
-        )
+        result = held_out(self.model, self.eval_venv, self.seed, self.num_timesteps)
         improved = result.mean_return > self.best_return
         record = {
             k: v if not isinstance(v, float) or math.isfinite(v) else None  # JSON has no nan

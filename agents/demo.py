@@ -19,7 +19,8 @@ from subsearch_env import load_scenario, simulate_drift
 from subsearch_env.drift.plot import plot_drift
 from subsearch_env.search.devices import rank_devices
 
-from .evaluation import evaluate, short_name
+from .evaluation import evaluate
+from .policies import short_name
 
 __all__ = ["SHIPPED_PPO", "add_arguments", "run", "run_demo"]
 

@@ -23,7 +23,7 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import NDArray
 
-from agents.evaluation import run_episodes
+from agents.runner import run_episodes
 from baselines.base import SearchSetup, search_setup
 from baselines.greedy import GreedyBelief
 from subsearch_env.envs import SubSearchVectorEnv

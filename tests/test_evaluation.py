@@ -90,6 +90,25 @@ def test_same_seeds_give_the_same_episodes_whatever_the_chunking() -> None:
     np.testing.assert_array_equal(a.cost_usd, b.cost_usd)
 
 
+def test_one_runner_drives_the_vector_env_and_its_sb3_twin_alike() -> None:
+    """The same episodes through the Gymnasium vector env and the SB3 VecEnv: one table."""
+    seeds = list(range(3, 8))
+    vector = SubSearchVectorEnv(3, cloud_particles=2000)
+    sb3 = SubSearchVecEnvSB3(5, cloud_particles=2000)
+    a = run_episodes(vector, make_policy("circular", vector), seeds)
+    b = run_episodes(sb3, make_policy("circular", sb3), seeds)
+    assert a.episodes == b.episodes == 5 and a.found_at_s.shape == (5, 1)
+    for column in ("found", "time_s", "found_at_s", "cost_usd", "pos", "unshaped_return"):
+        np.testing.assert_array_equal(getattr(a, column), getattr(b, column))
+    # the SB3 adapter hands its rewards on as float32
+    np.testing.assert_allclose(a.episode_return, b.episode_return, rtol=1e-6)
+    np.testing.assert_array_equal(a.first_find_s, np.where(a.found, a.time_s, np.inf))
+    with pytest.raises(ValueError, match="must be consecutive"):
+        run_episodes(sb3, make_policy("circular", sb3), [0, 2])
+    with pytest.raises(TypeError, match="the runner drives"):
+        run_episodes(object(), make_policy("circular", vector), seeds)
+
+
 def test_paired_difference_interval() -> None:
     rng = np.random.default_rng(0)
     base = rng.exponential(5.0, 400)
@@ -203,7 +222,7 @@ def test_fleet_report_schema_and_common_seeds(tmp_path: Path) -> None:
         assert p["episodes"] == 4
         # the same episodes as evaluate_team on seeds seed + k
         direct = evaluate_team(env, make_team(name, env), 4, seed=3)
-        np.testing.assert_array_equal(result.metrics[name].all_found_s, direct.all_found_s)
+        np.testing.assert_array_equal(result.outcomes[name].all_found_s, direct.all_found_s)
         every, first = p["all_found"], p["first_find"]
         assert every["found"] == int(np.isfinite(direct.all_found_s).sum())
         assert every["rate"]["value"] == pytest.approx(every["found"] / 4)

@@ -14,7 +14,7 @@ import yaml
 from stable_baselines3 import PPO
 from stable_baselines3.common.callbacks import BaseCallback
 
-from agents.callbacks import latest_checkpoint, run_episodes
+from agents.callbacks import held_out, latest_checkpoint
 from agents.cells import CellPolicy
 from agents.config import TrainConfig, load_train_config
 from agents.pretrain import clone, greedy_demonstrations, policy_actions
@@ -229,7 +229,7 @@ def test_smoke_training_saves_a_model_that_loads_and_evaluates(run_dir: Path) ->
     np.testing.assert_allclose(np.linalg.norm(actions, axis=1), 1.0, rtol=1e-5)
     single, _ = model.predict(env.reset()[0], deterministic=True)
     np.testing.assert_allclose(single, actions[0], rtol=1e-5)
-    result = run_episodes(lambda obs: model.predict(obs, deterministic=True)[0], env, seed=123)
+    result = held_out(model, env, seed=123)
     assert result.episodes == 4 and 0.0 <= result.success_rate <= 1.0
     assert PPO.load(run_dir / "best_model.zip").observation_space == model.observation_space
 
