@@ -11,7 +11,6 @@ they are and the headline comparison.
 
 from __future__ import annotations
 
-import argparse
 import json
 from pathlib import Path
 
@@ -22,7 +21,7 @@ from subsearch_env.search.devices import rank_devices
 from .evaluation import evaluate
 from .policies import short_name
 
-__all__ = ["SHIPPED_PPO", "add_arguments", "run", "run_demo"]
+__all__ = ["SHIPPED_PPO", "run_demo"]
 
 SHIPPED_PPO = Path(__file__).resolve().parent / "models" / "ppo_ionian_rov.zip"
 HEURISTICS = ("circular", "expanding_square", "sector", "parallel_sweep", "greedy")
@@ -77,15 +76,3 @@ def run_demo(out: Path, *, particles: int = 100_000, episodes: int = 500, seed: 
         )
     print(f"   {'Stone bound':>22}: >= {bound['mean_time_h']:.2f} h")
     return headline
-
-
-def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--out", type=Path, default=Path("runs/demo"))
-    parser.add_argument("--particles", type=int, default=100_000)
-    parser.add_argument("--episodes", type=int, default=500)
-    parser.add_argument("--seed", type=int, default=0)
-
-
-def run(args: argparse.Namespace) -> int:
-    run_demo(args.out, particles=args.particles, episodes=args.episodes, seed=args.seed)
-    return 0

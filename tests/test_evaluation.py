@@ -10,7 +10,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from agents import evaluate_cli
 from agents.evaluation import (
     FLEET_OUTPUT_FILES,
     FLEET_SCHEMA,
@@ -26,6 +25,7 @@ from agents.evaluation import (
 )
 from baselines import make_policy
 from baselines.multi import evaluate_team, make_team
+from subsearch_cli import evaluate as evaluate_cli
 from subsearch_env import ConfigError, multi_search_v0
 from subsearch_env.envs import MultiSearchVecEnvSB3, SubSearchVecEnvSB3, SubSearchVectorEnv
 

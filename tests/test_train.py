@@ -287,7 +287,7 @@ def test_sigint_saves_a_checkpoint_and_resume_finishes(tmp_path: Path) -> None:
 
 
 def test_cli_trains_and_reports_bad_configs(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
-    from agents import train_cli
+    from subsearch_cli import train as train_cli
 
     parser = argparse.ArgumentParser()
     train_cli.add_arguments(parser)

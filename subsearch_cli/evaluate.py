@@ -19,13 +19,13 @@ import argparse
 import sys
 from pathlib import Path
 
+from agents.evaluation import FLEET_OUTPUT_FILES, OUTPUT_FILES, evaluate, evaluate_fleet
 from baselines import BASELINES
 from baselines.multi import MULTI_BASELINES
-from subsearch_env.cli import positive_int
 from subsearch_env.config import ConfigError
 from subsearch_env.search.devices import get_device
 
-from .evaluation import FLEET_OUTPUT_FILES, OUTPUT_FILES, evaluate, evaluate_fleet
+from .args import positive_int
 
 __all__ = ["add_arguments", "run"]
 

@@ -14,10 +14,10 @@ import sys
 import time
 from pathlib import Path
 
-from subsearch_env.cli import positive_int
+from agents.config import DEFAULT_CONFIG, load_train_config
 from subsearch_env.config import ConfigError
 
-from .config import DEFAULT_CONFIG, load_train_config
+from .args import positive_int
 
 __all__ = ["add_arguments", "run"]
 
@@ -55,7 +55,7 @@ def run(args: argparse.Namespace) -> int:
             config = load_train_config(DEFAULT_CONFIG if args.config is None else args.config)
         if args.total_timesteps is not None:
             config = config.replace(ppo=config.ppo.replace(total_timesteps=args.total_timesteps))
-        from .train import TrainingInterrupted, train  # torch and SB3: only when training
+        from agents.train import TrainingInterrupted, train  # torch and SB3: only when training
 
         started = time.perf_counter()
         model_path = train(config, args.out, resume=args.resume, progress=not args.no_progress)

@@ -1,0 +1,24 @@
+"""``subsearch demo --out runs/demo``: the main job on the default scenario
+(:func:`agents.demo.run_demo`)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from agents.demo import run_demo
+
+__all__ = ["add_arguments", "run"]
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """The options of ``subsearch demo``."""
+    parser.add_argument("--out", type=Path, default=Path("runs/demo"))
+    parser.add_argument("--particles", type=int, default=100_000)
+    parser.add_argument("--episodes", type=int, default=500)
+    parser.add_argument("--seed", type=int, default=0)
+
+
+def run(args: argparse.Namespace) -> int:
+    run_demo(args.out, particles=args.particles, episodes=args.episodes, seed=args.seed)
+    return 0

@@ -1,0 +1,52 @@
+"""``subsearch drift``: the Monte Carlo of the submersible's resting positions.
+
+    subsearch drift --scenario ionian --particles 100000 --seed 0 --out runs/drift
+
+writes ``cloud.npz``, ``summary.json`` and ``drift.png`` into ``--out`` and prints a summary.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+from .args import positive_int, writable_dir
+
+__all__ = ["add_arguments", "run"]
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """The options of ``subsearch drift``."""
+    parser.add_argument("--scenario", default="ionian", help="shipped scenario name or YAML path")
+    parser.add_argument("--particles", type=positive_int, default=100_000)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--trajectories", type=int, default=12, help="tracks kept for the map")
+    parser.add_argument("--out", type=writable_dir, required=True)
+
+
+def run(args: argparse.Namespace) -> int:
+    from subsearch_env.drift import simulate_drift
+    from subsearch_env.drift.plot import plot_drift
+    from subsearch_env.scenario import load_scenario
+
+    scenario = load_scenario(args.scenario)
+    result = simulate_drift(
+        scenario,
+        args.particles,
+        args.seed,
+        n_trajectories=args.trajectories,
+        progress=args.particles >= 200_000,
+    )
+    result.save(args.out)
+    plot_drift(result, args.out / "drift.png")
+    summary = result.summary()
+    print(
+        json.dumps(
+            {
+                k: summary[k]
+                for k in ("n_particles", "rest_counts", "radius_p95_m", "wall_s", "particle_steps")
+            }
+        )
+    )
+    print(f"wrote {args.out / 'cloud.npz'}, {args.out / 'summary.json'}, {args.out / 'drift.png'}")
+    return 0
