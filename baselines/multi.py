@@ -1,4 +1,4 @@
-"""Fleet versions of the baselines for multi_search_v0, and the team's evaluation.
+"""Fleet versions of the baselines for multi_search_v0.
 
 Each device gets its share of one pattern and flies it with the single-device waypoint
 follower (:class:`~.waypoints.PatternPolicy`), through SB3's ``predict`` per agent:
@@ -17,16 +17,13 @@ follower (:class:`~.waypoints.PatternPolicy`), through SB3's ``predict`` per age
   (W = p_d 2 h tan(theta), the sweep width); each device sweeps its strip with legs along the
   major axis, W apart, from the strip's corner nearest the host ship.
 
-:func:`evaluate_team` runs any team of policies (these, or one SB3 model shared by every
-agent) on the PettingZoo env and returns the team's metrics: time to find all targets and the
-probability-of-detection curves P(t) of the first find and of all finds.
+:func:`make_team` gives one policy per agent; ``agents.runner.run_episodes`` scores a team.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -44,9 +41,7 @@ from .waypoints import PatternPolicy, WaypointPath
 __all__ = [
     "MULTI_BASELINES",
     "OwnObservation",
-    "TeamMetrics",
     "circular_rings",
-    "evaluate_team",
     "make_team",
     "parallel_sweep_strips",
 ]
@@ -170,70 +165,3 @@ def make_team(name: str, env: MultiSearchEnv) -> dict[str, Policy]:
         )
     policies = factory(env.engine)
     return {agent: OwnObservation(p) for agent, p in zip(env.possible_agents, policies)}
-
-
-@dataclass(frozen=True, eq=False)
-class TeamMetrics:
-    """The team's results over episodes; times on the mission clock, seconds (inf: never)."""
-
-    first_find_s: NDArray[np.float64]  # (episodes,) the first target's find
-    all_found_s: NDArray[np.float64]  # (episodes,) the last target's find
-    team_return: NDArray[np.float64]  # (episodes,) sum of the team's rewards
-    cost_usd: NDArray[np.float64]  # (episodes,)
-
-    def p_first(self, times_s: ArrayLike) -> NDArray[np.float64]:
-        """P(t) of the first find: the share of episodes with a find by each time."""
-        return (self.first_find_s[None, :] <= np.asarray(times_s, float)[..., None]).mean(-1)
-
-    def p_all(self, times_s: ArrayLike) -> NDArray[np.float64]:
-        """P(t) of all finds: the share of episodes with every target found by each time."""
-        return (self.all_found_s[None, :] <= np.asarray(times_s, float)[..., None]).mean(-1)
-
-    def summary(self) -> dict[str, float]:
-        """Headline figures: share found, median time to find all (h, over those found), means."""
-        found = np.isfinite(self.all_found_s)
-        return {
-            "episodes": float(self.all_found_s.size),
-            "all_found_share": float(found.mean()),
-            "first_found_share": float(np.isfinite(self.first_find_s).mean()),
-            "median_time_to_find_all_h": float(np.median(self.all_found_s[found]) / 3600.0)
-            if found.any()
-            else math.inf,
-            "mean_team_return": float(self.team_return.mean()),
-            "mean_cost_usd": float(self.cost_usd.mean()),
-        }
-
-
-def evaluate_team(
-    env: MultiSearchEnv, team: Mapping[str, Policy], episodes: int, seed: int = 0
-) -> TeamMetrics:
-    """Run ``episodes`` episodes (seeds ``seed + i``) with one policy per agent, deterministic.
-
-    ``team`` maps every possible agent to anything with SB3's ``predict``: a fleet baseline of
-    :func:`make_team`, or one SB3 model for all (``dict.fromkeys(env.possible_agents, model)``).
-    """
-    missing = sorted(set(env.possible_agents) - set(team))
-    if missing:
-        raise ConfigError(f"team: no policy for {missing}")
-    first, last, returns, costs = [], [], [], []
-    for i in range(episodes):
-        obs, infos = env.reset(seed=seed + i)
-        states: dict[str, Any] = dict.fromkeys(env.agents)
-        start = np.ones(1, dtype=bool)
-        total = 0.0
-        while env.agents:
-            actions = {}
-            for agent in env.agents:
-                actions[agent], states[agent] = team[agent].predict(
-                    obs[agent], state=states[agent], episode_start=start, deterministic=True
-                )
-            obs, rewards, _, _, infos = env.step(actions)
-            total += next(iter(rewards.values()))  # the team's reward, the same for every agent
-            start = np.zeros(1, dtype=bool)
-        info = next(iter(infos.values()))
-        found_at = np.array(info["found_at_s"])
-        first.append(found_at.min())
-        last.append(found_at.max())
-        returns.append(total)
-        costs.append(info["cost_usd"])
-    return TeamMetrics(np.array(first), np.array(last), np.array(returns), np.array(costs))

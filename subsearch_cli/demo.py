@@ -7,6 +7,7 @@ import argparse
 from pathlib import Path
 
 from agents.demo import run_demo
+from subsearch_env.warmup import warm_kernels
 
 __all__ = ["add_arguments", "run"]
 
@@ -20,5 +21,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    warm_kernels()  # says so when it compiles, rather than sitting at 0 %
     run_demo(args.out, particles=args.particles, episodes=args.episodes, seed=args.seed)
     return 0

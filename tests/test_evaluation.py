@@ -24,7 +24,7 @@ from agents.evaluation import (
     run_episodes,
 )
 from baselines import make_policy
-from baselines.multi import evaluate_team, make_team
+from baselines.multi import make_team
 from subsearch_cli import evaluate as evaluate_cli
 from subsearch_env import ConfigError, multi_search_v0
 from subsearch_env.envs import MultiSearchVecEnvSB3, SubSearchVecEnvSB3, SubSearchVectorEnv
@@ -220,11 +220,11 @@ def test_fleet_report_schema_and_common_seeds(tmp_path: Path) -> None:
     env = multi_search_v0.parallel_env(devices=list(FLEET), n_targets=2, cloud_particles=2000)
     for name, p in data["policies"].items():
         assert p["episodes"] == 4
-        # the same episodes as evaluate_team on seeds seed + k
-        direct = evaluate_team(env, make_team(name, env), 4, seed=3)
-        np.testing.assert_array_equal(result.outcomes[name].all_found_s, direct.all_found_s)
+        # the same episodes as a plain loop over the ParallelEnv on seeds seed + k
+        direct = _all_found_s(env, make_team(name, env), 4, seed=3)
+        np.testing.assert_array_equal(result.outcomes[name].all_found_s, direct)
         every, first = p["all_found"], p["first_find"]
-        assert every["found"] == int(np.isfinite(direct.all_found_s).sum())
+        assert every["found"] == int(np.isfinite(direct).sum())
         assert every["rate"]["value"] == pytest.approx(every["found"] / 4)
         for kind in (every, first):
             assert set(kind) == {"found", "rate", "mean_h", "median_h", "pt", "pt_ci95"}
@@ -339,3 +339,22 @@ def test_a_cell_action_model_drives_any_grid_through_its_observation(tmp_path: P
     assert commands.shape == (2, 2) and np.isfinite(commands).all()
     result = evaluate(f"ppo:{model_path}", episodes=2, **FAST)
     assert result.report["policies"][f"ppo:{model_path}"]["episodes"] == 2
+
+
+def _all_found_s(env, team, episodes: int, seed: int) -> np.ndarray:
+    """The reference: each episode's last find (inf: never), from PettingZoo's own loop."""
+    last = []
+    for i in range(episodes):
+        obs, infos = env.reset(seed=seed + i)
+        states = dict.fromkeys(env.agents)
+        start = np.ones(1, dtype=bool)
+        while env.agents:
+            actions = {}
+            for agent in env.agents:
+                actions[agent], states[agent] = team[agent].predict(
+                    obs[agent], state=states[agent], episode_start=start, deterministic=True
+                )
+            obs, _, _, _, infos = env.step(actions)
+            start = np.zeros(1, dtype=bool)
+        last.append(max(next(iter(infos.values()))["found_at_s"]))
+    return np.array(last)

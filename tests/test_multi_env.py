@@ -12,8 +12,9 @@ import pytest
 import torch
 from pettingzoo.test import api_test, parallel_api_test, parallel_seed_test
 
+from agents.runner import run_episodes
 from baselines.circular import search_circle
-from baselines.multi import MULTI_BASELINES, evaluate_team, make_team
+from baselines.multi import MULTI_BASELINES, make_team
 from subsearch_env import ConfigError, multi_search_v0
 from subsearch_env.config import from_mapping, load_yaml
 from subsearch_env.envs import SubSearchEnv
@@ -349,9 +350,9 @@ def test_shared_policy_ppo_trains_from_ppo_multi_yaml_and_is_evaluated_as_a_team
         scenario=spec.scenario, devices=spec.devices, n_targets=spec.n_targets,
         convoy=spec.convoy, **{**spec.kwargs(), "decision_interval_s": 900.0},
     )  # fmt: skip
-    metrics = evaluate_team(env, dict.fromkeys(env.possible_agents, model), episodes=2, seed=0)
-    assert metrics.team_return.shape == (2,) and np.all(metrics.team_return < 0.0)
-    assert np.all(metrics.first_find_s <= metrics.all_found_s)
+    outcomes = run_episodes(env, dict.fromkeys(env.possible_agents, model), seeds=range(2))
+    assert outcomes.episode_return.shape == (2,) and np.all(outcomes.episode_return < 0.0)
+    assert np.all(outcomes.first_find_s <= outcomes.all_found_s)
 
 
 @pytest.mark.parametrize("name", sorted(MULTI_BASELINES))
@@ -360,14 +361,15 @@ def test_fleet_baselines_find_the_targets(name: str, n_targets: int) -> None:
     env = multi_search_v0.parallel_env(n_targets=n_targets, **FAST)
     team = make_team(name, env)
     assert set(team) == set(env.possible_agents)
-    metrics = evaluate_team(env, team, episodes=4, seed=100)
-    assert np.isfinite(metrics.all_found_s).mean() >= 0.75
+    outcomes = run_episodes(env, team, seeds=range(100, 104))
+    found = np.isfinite(outcomes.all_found_s)
+    assert found.mean() >= 0.75
     hours = np.linspace(0.0, 72.0, 145) * 3600.0
-    p_first, p_all = metrics.p_first(hours), metrics.p_all(hours)
+    p_all = outcomes.pt(hours)
+    p_first = (outcomes.first_find_s[None, :] <= hours[:, None]).mean(axis=1)
     assert np.all(np.diff(p_all) >= 0.0) and np.all(p_all <= p_first)
-    assert p_first[0] == 0.0 and p_all[-1] == pytest.approx(np.isfinite(metrics.all_found_s).mean())
-    summary = metrics.summary()
-    assert summary["median_time_to_find_all_h"] < 6.0
+    assert p_first[0] == 0.0 and p_all[-1] == pytest.approx(found.mean())
+    assert np.median(outcomes.all_found_s[found]) / 3600.0 < 6.0
 
 
 def test_fleet_baselines_split_the_pattern() -> None:
