@@ -58,13 +58,14 @@ def test_layers_point_one_way(package: str) -> None:
     assert not wrong, f"{package} imports a layer above it: {sorted(wrong)}"
 
 
-def test_agents_import_no_cycle() -> None:
+@pytest.mark.parametrize("package", ["subsearch_env", "baselines", "agents", "subsearch_cli"])
+def test_no_import_cycle(package: str) -> None:
     modules = {
         ".".join(p.relative_to(ROOT).with_suffix("").parts).removesuffix(".__init__"): p
-        for p in (ROOT / "agents").rglob("*.py")
+        for p in (ROOT / package).rglob("*.py")
     }
     graph = {
-        name: {m for m in _imports(path, "agents") if m in modules and m != name}
+        name: {m for m in _imports(path, package) if m in modules and m != name}
         for name, path in modules.items()
     }
     done: set[str] = set()
