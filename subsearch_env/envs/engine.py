@@ -142,8 +142,8 @@ class SearchEngine:
         engine.belief_config = resolve_kind(config.belief, randomised=False)
         engine.particles = engine.belief_config.kind == "particles"
         engine.grid = first.grid
+        engine._lay_out(scenes)  # checks that the scenes share the arrays' shapes
         engine.priors = np.stack([histogram(scene.cloud_xy, scene.grid) for scene in scenes])
-        engine._lay_out(scenes)
         return engine
 
     def _lay_out(self, scenes: Sequence[Scene]) -> None:
