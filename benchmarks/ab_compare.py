@@ -37,7 +37,10 @@ import numpy as np
 def _drift() -> Callable[[], float]:
     from subsearch_env import load_scenario
     from subsearch_env.drift import drift_params, sample_release
-    from subsearch_env.drift.dynamics import integrate
+    try:
+        from subsearch_env.drift.lanes import integrate
+    except ImportError:  # a tree from before drift/dynamics.py was split
+        from subsearch_env.drift.dynamics import integrate
     from subsearch_env.ocean import build_ocean
 
     scenario = load_scenario("ionian")

@@ -24,7 +24,8 @@ from scipy.integrate import solve_ivp
 
 from subsearch_env import Scenario, load_scenario, simulate_drift
 from subsearch_env.drift import drift_params, sample_release
-from subsearch_env.drift.dynamics import integrate, rhs
+from subsearch_env.drift.lanes import integrate
+from subsearch_env.drift.physics import rhs
 from subsearch_env.ocean import build_ocean
 
 MEMORY_PROBE = """

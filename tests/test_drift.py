@@ -8,7 +8,9 @@ from scipy.integrate import solve_ivp
 
 from subsearch_env import ConfigError, load_scenario, simulate_drift
 from subsearch_env.drift import drift_params, sample_release
-from subsearch_env.drift.dynamics import STATUS_NAMES, integrate, rhs
+from subsearch_env.drift.lanes import integrate
+from subsearch_env.drift.physics import rhs
+from subsearch_env.drift.step import STATUS_NAMES
 from subsearch_env.ocean import build_ocean
 
 SEAFLOOR, NEUTRAL = STATUS_NAMES.index("seafloor"), STATUS_NAMES.index("neutral")

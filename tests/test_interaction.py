@@ -9,7 +9,6 @@ import pytest
 
 import subsearch_env as ss
 from subsearch_env import ConfigError
-from subsearch_env.drift.dynamics import integrate
 from subsearch_env.drift.interaction import (
     ConvoyConfig,
     _line_astern,
@@ -20,6 +19,7 @@ from subsearch_env.drift.interaction import (
     joint_resting_cloud,
     simulate_convoy,
 )
+from subsearch_env.drift.lanes import integrate
 from subsearch_env.drift.montecarlo import drift_params, sample_release
 from subsearch_env.ocean import build_ocean
 

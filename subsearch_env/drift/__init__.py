@@ -1,7 +1,8 @@
 """The submersible's drift: the SPP model's dynamics and the Monte Carlo of resting positions."""
 
-from .dynamics import FORCING_COLUMNS, STATUS_NAMES, Constants, DriftParams
 from .montecarlo import DriftResult, drift_params, sample_release, simulate_drift
+from .physics import FORCING_COLUMNS, Constants, DriftParams
+from .step import STATUS_NAMES
 
 __all__ = [
     "STATUS_NAMES",

@@ -3,7 +3,8 @@
 k vehicles of the scenario's hull lose power together, cruising in line astern
 (:class:`ConvoyConfig`), in the same sea: one draw of the release (``sample_release``) and of
 the forcing per joint sample, each vehicle with its own white noise. Each vehicle follows the
-single-vehicle SPP model of :mod:`.dynamics` (its functions, called here, not copied); while two
+single-vehicle SPP model of :mod:`.physics` and :mod:`.step` (its functions, called here,
+not copied); while two
 are in the water column, the fluid couples them through the added mass of eqs 20-21.
 
 Our reading of eqs 19-23 (the paper states the principle, not the added masses):
@@ -13,7 +14,7 @@ Our reading of eqs 19-23 (the paper states the principle, not the added masses):
   added masses we take two spheres in potential flow (Lamb, *Hydrodynamics*, §98), each of the
   vehicle's displaced volume V (radius a = (3 V / 4 pi)^(1/3)), to leading order in (a / c)^3:
   the diagonal blocks are each vehicle's own added mass (their change with c is O((a/c)^6),
-  dropped; the hull's own per-axis added mass stays as :mod:`.dynamics` has it), and the
+  dropped; the hull's own per-axis added mass stays as :mod:`.physics` has it), and the
   coupling block is
 
       A_{alpha beta} = kappa (I - 3 e e^T) / c^3,  kappa = pi rho a_alpha^3 a_beta^3,  e = c_vec/c,
@@ -55,20 +56,19 @@ from numpy.typing import ArrayLike, NDArray
 from ..config import Config, ConfigError, bounded
 from ..ocean import build_ocean
 from ..scenario import Scenario
-from .dynamics import (
+from .montecarlo import drift_params, sample_release
+from .physics import Constants, forcing_row, inertia_kg, motion, vehicle
+from .step import (
     NO_HISTORY,
     STATUS_MOVING,
     STATUS_NAMES,
-    STEP_GROWTH,
-    Constants,
-    _splitmix64,
-    _vehicle,
     advance,
-    coefficients,
-    forcing_row,
-    seabed,
+    first_step_s,
+    particle_key,
+    release,
+    splitmix64,
+    step_length,
 )
-from .montecarlo import drift_params, sample_release
 
 __all__ = [
     "ConvoyConfig",
@@ -191,15 +191,12 @@ def _coupling_kick(
         if not free[j]:
             continue
         x, y, z, u, v, w = s[j, 0], s[j, 1], s[j, 2], s[j, 3], s[j, 4], s[j, 5]
-        cx, cy, cz, az, ucx, ucy = coefficients(
+        own[j, 0], own[j, 1], own[j, 2] = motion(
             t, x, y, z, u, v, w, depth[j], fp, density, currents, c
         )
-        own[j, 0], own[j, 1], own[j, 2] = -cx * (u - ucx), -cy * (v - ucy), az - cz * w
-        wet_kg, rho_j, _ = _vehicle(t, x, y, z, density, c)
+        wet_kg, rho_j, _ = vehicle(t, x, y, z, density, c)
         rho[j] = rho_j
-        mass[j, 0] = wet_kg + rho_j * c.added_mass_x_m3
-        mass[j, 1] = wet_kg + rho_j * c.added_mass_y_m3
-        mass[j, 2] = wet_kg + rho_j * c.added_mass_z_m3
+        mass[j, 0], mass[j, 1], mass[j, 2] = inertia_kg(wet_kg, rho_j, c)
     kappa_per_rho = math.pi * radius_m**6
     for a in range(n):
         if not free[a]:
@@ -225,14 +222,14 @@ def _integrate_convoy(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:  # fmt: skip
     """Drift S joint samples of k vehicles, state0 (S, k, 6), forcing (S, 6), to rest together.
 
-    Vehicle j of sample n draws its white noise as particle n k + j of ``dynamics.integrate``
+    Vehicle j of sample n draws its white noise as particle n k + j of ``lanes.integrate``
     with the same seed, so without the coupling each vehicle is that particle, step for step.
     """
     n_samples, n_vehicles = state0.shape[0], state0.shape[1]
     final = state0.copy()
     status = np.zeros((n_samples, n_vehicles), dtype=np.int8)
     t_rest = np.full((n_samples, n_vehicles), c.max_time_s)
-    root = _splitmix64(np.uint64(seed))
+    root = splitmix64(np.uint64(seed))
     for n in range(n_samples):
         s = final[n]
         fp = forcing_row(forcing, n)
@@ -244,18 +241,14 @@ def _integrate_convoy(
         rho = np.empty(n_vehicles)
         histories = [NO_HISTORY] * n_vehicles
         for j in range(n_vehicles):
-            keys[j] = _splitmix64(root ^ np.uint64(n * n_vehicles + j))
-            depth[j] = seabed(s[j, 0], s[j, 1], depth_m, c)[0]
-            on_bed[j] = s[j, 2] >= depth[j]
-            if on_bed[j]:
-                s[j, 2] = depth[j]
+            keys[j] = particle_key(root, n * n_vehicles + j)
+            s[j, 2], on_bed[j], depth[j] = release(s[j, 0], s[j, 1], s[j, 2], depth_m, c)
         t = 0.0
         k = 0
-        step_s = min(c.first_step_s, c.dt_s)
+        step_s = first_step_s(c)
         moving = n_vehicles
         while t < c.max_time_s and moving > 0:
-            dt = min(step_s, c.max_time_s - t)
-            step_s = min(step_s * STEP_GROWTH, c.dt_s)
+            dt, step_s = step_length(step_s, t, c)
             if couple:
                 _coupling_kick(
                     t, 0.5 * dt, s, status[n], on_bed, fp, depth, density, currents, c,

@@ -13,7 +13,9 @@ import numpy as np
 from ..config import ConfigError
 from ..ocean import Ocean, build_ocean
 from ..scenario import Scenario
-from .dynamics import STATUS_NAMES, Constants, DriftParams, integrate
+from .lanes import integrate
+from .physics import Constants, DriftParams
+from .step import STATUS_NAMES
 
 __all__ = ["DriftResult", "drift_params", "sample_release", "simulate_drift"]
 
