@@ -56,6 +56,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..config import Config, ConfigError, bounded
 from ..ocean import build_ocean
 from ..scenario import Scenario
+from ._jit import FASTMATH
 from .montecarlo import drift_params, sample_release
 from .physics import Constants, forcing_row, inertia_kg, motion, vehicle
 from .step import (
@@ -81,8 +82,8 @@ __all__ = [
     "simulate_convoy",
 ]
 
-_jit = numba.njit(cache=True, nogil=True, fastmath=True)
-_inline = numba.njit(cache=True, nogil=True, fastmath=True, inline="always")
+_jit = numba.njit(cache=True, nogil=True, fastmath=set(FASTMATH))
+_inline = numba.njit(cache=True, nogil=True, fastmath=set(FASTMATH), inline="always")
 
 
 @dataclass(frozen=True)
@@ -215,7 +216,7 @@ def _coupling_kick(
 
 # Serial: a cloud's worth of vehicles in samples of k runs in about a second, and a parallel
 # build of this kernel takes twice as long to compile (~30 s) as the serial one.
-@numba.njit(cache=True, fastmath=True)
+@numba.njit(cache=True, fastmath=set(FASTMATH))
 def _integrate_convoy(
     state0: np.ndarray, forcing: np.ndarray, depth_m: np.ndarray, density: np.ndarray,
     currents: np.ndarray, c: Constants, seed: int, radius_m: float, couple: bool,
