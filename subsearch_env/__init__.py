@@ -3,8 +3,9 @@
 from . import _numba_cache  # noqa: F401 - before any kernel: stamps caches with all sources
 from .config import ConfigError
 from .drift import DriftResult, simulate_drift
+from .ocean import load_scenario
 from .registration import register_envs
-from .scenario import Scenario, load_scenario
+from .scenario import Scenario
 
 register_envs()
 

@@ -46,7 +46,7 @@ def _writable_dir(text: str) -> Path:
 def _run_drift(args: argparse.Namespace) -> int:
     from .drift import simulate_drift
     from .drift.plot import plot_drift
-    from .scenario import load_scenario
+    from .ocean import load_scenario
 
     scenario = load_scenario(args.scenario)
     result = simulate_drift(

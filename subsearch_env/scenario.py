@@ -20,6 +20,7 @@ import numpy as np
 from .config import Config, ConfigError, bounded, from_mapping, load_yaml
 
 __all__ = [
+    "RANDOMISABLE",
     "CurrentConfig",
     "DensityConfig",
     "HostShipConfig",
@@ -33,7 +34,8 @@ __all__ = [
     "Uniform",
     "WaveComponent",
     "WindConfig",
-    "load_scenario",
+    "read_scenario",
+    "scenario_path",
     "shipped_scenarios",
 ]
 
@@ -341,7 +343,8 @@ def shipped_scenarios() -> list[str]:
     )
 
 
-def _scenario_path(name_or_path: str | Path) -> Path:
+def scenario_path(name_or_path: str | Path) -> Path:
+    """The YAML of a shipped scenario's name, or the path itself."""
     path = Path(name_or_path)
     if path.suffix:
         return path
@@ -380,36 +383,18 @@ def _scenario_mapping(path: Path, seen: tuple[Path, ...] = ()) -> dict:
     base = changes.pop("base")
     if not isinstance(base, str):
         raise ConfigError(f"{path}: base = {base!r}: must be a scenario name or path")
-    base_path = _scenario_path(base if Path(base).suffix == "" else path.parent / base)
+    base_path = scenario_path(base if Path(base).suffix == "" else path.parent / base)
     return _merged(_scenario_mapping(base_path, (*seen, path)), changes)
 
 
-def load_scenario(name_or_path: str | Path = "ionian") -> Scenario:
-    """A shipped scenario by name (``"ionian"``) or a YAML file by path, validated.
+def read_scenario(name_or_path: str | Path = "ionian") -> Scenario:
+    """A shipped scenario by name (``"ionian"``) or a YAML file by path, its fields checked.
 
-    A YAML may start from another with ``base: ionian`` and change only some fields. Checks
-    that need the data (host ship and loss point inside the grid and at sea, for every
-    variant's extremes too) run here, so a scenario that loads is one the drift model can run.
+    A YAML may start from another with ``base: ionian`` and change only some fields. The
+    checks that need the data are the ocean's: ``subsearch_env.load_scenario`` runs both.
     """
-    path = _scenario_path(name_or_path)
+    path = scenario_path(name_or_path)
     try:
-        scenario = from_mapping(Scenario, _scenario_mapping(path))
+        return from_mapping(Scenario, _scenario_mapping(path))
     except ConfigError as exc:
         raise ConfigError(f"{path}: {exc}") from None
-    from .ocean import build_ocean  # the ocean is built from scenarios: import it late
-
-    build_ocean(scenario)
-    for name, dist in scenario.randomisation.fields.items():
-        if name.startswith(("last_known", "time_since")):
-            for end in (dist.low, dist.high):
-                try:
-                    build_ocean(
-                        scenario.variant(0).replace(
-                            loss=_with_field(
-                                scenario.loss, RANDOMISABLE[name].split(".", 1)[1], end
-                            )
-                        )
-                    )
-                except ConfigError as exc:
-                    raise ConfigError(f"{path}: randomisation.{name} = {end}: {exc}") from None
-    return scenario

@@ -18,7 +18,7 @@ import sys
 from pathlib import Path
 
 from .config import ConfigError
-from .scenario import load_scenario
+from .ocean import load_scenario
 from .sensitivity import PARAMETERS, parse_range, sensitivity
 
 __all__ = ["add_arguments", "run"]

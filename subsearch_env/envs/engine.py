@@ -18,8 +18,8 @@ import numpy as np
 from gymnasium import spaces
 
 from ..config import ConfigError
-from ..ocean import build_ocean
-from ..scenario import Scenario, load_scenario
+from ..ocean import build_ocean, load_scenario
+from ..scenario import Scenario
 from ..search.belief import GridBelief, belief_prior, histogram, rasterise, resolve_kind
 from ..search.devices import DeviceSpec, get_device
 from ..search.sensors import DEFINITE_RANGE, INVERSE_CUBE
