@@ -25,9 +25,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from subsearch_env import load_scenario
     from subsearch_env.drift import simulate_drift
     from subsearch_env.drift.plot import plot_drift
-    from subsearch_env.scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
     result = simulate_drift(

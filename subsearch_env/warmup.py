@@ -69,7 +69,7 @@ def _counts(kernels: list[Dispatcher]) -> tuple[int, int]:
 def _run_kernels() -> None:
     from .drift import simulate_drift
     from .envs import SubSearchEnv, SubSearchVectorEnv
-    from .scenario import load_scenario
+    from .ocean import load_scenario
 
     simulate_drift(load_scenario("ionian"), _PARTICLES, 0, n_trajectories=2)
     rng = np.random.default_rng(0)

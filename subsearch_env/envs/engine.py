@@ -18,8 +18,8 @@ import numpy as np
 from gymnasium import spaces
 
 from ..config import ConfigError
-from ..ocean import build_ocean
-from ..scenario import Scenario, load_scenario
+from ..ocean import build_ocean, load_scenario
+from ..scenario import Scenario
 from ..search.belief import grid_covering, histogram, resolve_kind
 from ..search.devices import DeviceSpec, get_device
 from .core import buffer_table, discrete_actions, reset_rows, run_batch, run_one
