@@ -156,17 +156,19 @@ class SearchEngine:
         self.deployment_s = self.scene_deployment_s[0]
         self.start_s = float(self.params.budget[0, Budget.START_S])
         self.half_extent_m = float(self.params.grid[0, Grid.HALF_EXTENT_M])
+        # each field of its declared type: an int where a float belongs (``600`` in a YAML)
+        # would compile the whole step again for its own signature
         self.kernel_params = KernelParams(
-            interval_s=config.decision_interval_s,
-            sub_steps=config.sub_steps,
-            cost_weight_per_kusd=config.reward.cost_weight_per_kusd,
-            shaping_scale=config.reward.shaping_scale,
-            shaping_gamma=config.reward.shaping_gamma,
-            coarse_cells=obs_cfg.coarse_cells,
-            window_cells=obs_cfg.window_cells,
-            subsamples=self.belief_config.subsamples,
-            particles=self.particles,
-            index_split=self.belief_config.index_split,
+            interval_s=float(config.decision_interval_s),
+            sub_steps=int(config.sub_steps),
+            cost_weight_per_kusd=float(config.reward.cost_weight_per_kusd),
+            shaping_scale=float(config.reward.shaping_scale),
+            shaping_gamma=float(config.reward.shaping_gamma),
+            coarse_cells=int(obs_cfg.coarse_cells),
+            window_cells=int(obs_cfg.window_cells),
+            subsamples=int(self.belief_config.subsamples),
+            particles=bool(self.particles),
+            index_split=int(self.belief_config.index_split),
         )
         self.layout = ObsLayout.of(obs_cfg.coarse_cells, obs_cfg.window_cells, self.n_agents)
         p = self.params
