@@ -33,6 +33,7 @@ from tqdm import tqdm
 
 from baselines import Policy
 
+from .model_files import record_checkpoint, sha256_hex
 from .runner import EpisodeOutcomes, agents_per_episode, episodes_per_batch, run_episodes
 
 __all__ = [
@@ -259,12 +260,15 @@ class Checkpointer(BaseCallback):
 
     Saves happen between an update and the next rollout, so a checkpoint's step count is
     exactly the steps its weights were trained on (``trained_steps``: a rollout cut short by a
-    stop was never trained on and is not counted). The newest ``keep`` checkpoints are kept.
+    stop was never trained on and is not counted). The newest ``keep`` checkpoints are kept,
+    each one's sha256 recorded in the run's ``meta_path`` (resume loads no other zip: they are
+    pickles, see :mod:`.model_files`).
     """
 
-    def __init__(self, directory: Path, every_steps: int, keep: int) -> None:
+    def __init__(self, directory: Path, every_steps: int, keep: int, meta_path: Path) -> None:
         super().__init__()
         self.directory, self.every_steps, self.keep = directory, every_steps, keep
+        self.meta_path = meta_path
         self.trained_steps = 0
         self._last = 0
         self._collected = False
@@ -296,12 +300,15 @@ class Checkpointer(BaseCallback):
         self.model.num_timesteps = self.trained_steps
         try:
             path = self.directory / f"{CHECKPOINT_PREFIX}{self.trained_steps}{CHECKPOINT_SUFFIX}"
-            save_atomic(self.model, path)
+            digest = save_atomic(self.model, path)
         finally:
             self.model.num_timesteps = counted
         self._last = self.trained_steps
-        for old in _checkpoints(self.directory)[: -self.keep]:
+        found = _checkpoints(self.directory)
+        for old in found[: -self.keep]:
             old[1].unlink()
+        kept = [p.name for _, p in found[-self.keep :]]
+        record_checkpoint(self.meta_path, path.name, digest, kept)
         return path
 
 
@@ -370,12 +377,15 @@ def _checkpoints(directory: Path) -> list[tuple[int, Path]]:
     return sorted(found)
 
 
-def save_atomic(model: BaseAlgorithm, path: Path) -> None:
-    """``model.save`` to a temporary file, then rename: an interrupted save leaves no torn zip."""
+def save_atomic(model: BaseAlgorithm, path: Path) -> str:
+    """``model.save`` to a temporary file, then rename: an interrupted save leaves no torn zip.
+    Returns the sha256 of the bytes written."""
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.stem}.tmp.zip")
     model.save(tmp)
+    digest = sha256_hex(tmp.read_bytes())
     os.replace(tmp, path)
+    return digest
 
 
 def _write_atomic(path: Path, data: bytes) -> None:

@@ -48,6 +48,7 @@ the reference first: ``episodes``, ``found``, ``wall_s``, ``time_to_find_h`` (``
 
 from __future__ import annotations
 
+import shlex
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -142,11 +143,26 @@ class EvaluationConfig(Config):
 
     @property
     def command(self) -> str:
-        """The ``subsearch evaluate`` command line that runs this config."""
-        return (
-            f"subsearch evaluate --policy {','.join(self.policies)} --scenario {self.scenario} "
-            f"--device {self.env.device} --episodes {self.episodes} --seed {self.seed}"
+        """The ``subsearch evaluate`` command line that reproduces this config's results."""
+        return _command(
+            ["--policy", ",".join(self.policies), "--scenario", self.scenario],
+            ["--device", self.env.device, "--episodes", self.episodes, "--seed", self.seed],
+            ["--num-envs", self.num_envs, "--bootstrap", self.bootstrap_resamples],
+            env=self.env,
         )
+
+
+def _command(*flags: list[Any], env: EnvConfig) -> str:
+    """``subsearch evaluate`` with every flag that changes the results, the env's particle
+    count included; env fields that no flag sets (the Python API's ``env_config``) and that
+    differ from their defaults follow as a shell comment."""
+    words = ["subsearch", "evaluate"] + [str(w) for group in flags for w in group]
+    words += ["--cloud-particles", str(env.cloud_particles)]
+    ours, defaults = to_mapping(env), to_mapping(EnvConfig())
+    flagged = ("cloud_particles", "device")
+    others = [f"{k}={ours[k]!r}" for k in ours if k not in flagged and ours[k] != defaults[k]]
+    note = f"  # and env settings no flag sets: {', '.join(others)}" if others else ""
+    return shlex.join(words) + note
 
 
 @dataclass(frozen=True, eq=False)
@@ -220,7 +236,8 @@ def run_evaluation(
     circular = CircularSearch(setup)
     # every policy is loaded (and a bad model refused) before any episode runs
     policies: dict[str, Policy] = {REFERENCE: circular}
-    policies.update((name, load_policy(name, env, config.seed)) for name in config.run_order[1:])
+    # a random policy's draws follow each episode's seed alone (the runner announces them)
+    policies.update((name, load_policy(name, env)) for name in config.run_order[1:])
     seeds = [config.seed + k for k in range(config.episodes)]
     outcomes = {}
     for name, policy in policies.items():
@@ -308,11 +325,13 @@ class FleetEvaluationConfig(Config):
 
     @property
     def command(self) -> str:
-        """The ``subsearch evaluate`` command line that runs this config."""
-        return (
-            f"subsearch evaluate --policy {','.join(self.policies)} --devices "
-            f"{','.join(self.devices)} --targets {self.n_targets} --scenario {self.scenario} "
-            f"--episodes {self.episodes} --seed {self.seed}"
+        """The ``subsearch evaluate`` command line that reproduces this config's results."""
+        return _command(
+            ["--policy", ",".join(self.policies), "--devices", ",".join(self.devices)],
+            ["--targets", self.n_targets, "--scenario", self.scenario],
+            ["--episodes", self.episodes, "--seed", self.seed],
+            ["--bootstrap", self.bootstrap_resamples],
+            env=self.env,  # its device is unused: the fleet is devices
         )
 
 

@@ -1,12 +1,13 @@
 """Policies by name for the evaluation: a baseline's name, or ``ppo:PATH`` (an SB3 PPO zip).
 
-A model is checked against the env it is to drive (its spaces' types and shapes) before any
-episode runs, so a wrong model fails with a line naming it, not deep inside a step.
+A model is read weights-only (:func:`agents.model_files.load_weights_only`: nothing in the zip
+is unpickled, its layout is verified, its spaces must be the env's) before any episode runs, so
+a wrong or foreign model fails with a line naming it, not deep inside a step or by running its
+code. Its predictions are ``PPO.load``'s, bit for bit.
 """
 
 from __future__ import annotations
 
-import zipfile
 from pathlib import Path
 from typing import Any
 
@@ -23,12 +24,13 @@ def load_policy(name: str, env: SubSearchVectorEnv, seed: int = 0) -> Policy:
     """A baseline by name, or ``ppo:PATH``: an SB3 PPO model, checked against the env."""
     if not name.startswith(PPO_PREFIX):
         return make_policy(name, env, seed=seed)
-    from .cells import CellGeometry, CellPolicy
+    from dataclasses import asdict
 
-    model = _load_ppo(name, env.single_observation_space, env.single_action_space)
-    if isinstance(model.policy, CellPolicy):  # its cells are this env's observation's
-        model.policy.bind(CellGeometry.of(search_setup(env)))
-    return model
+    from .cells import CellGeometry
+
+    # a cell policy's cells are this env's observation's
+    cells = asdict(CellGeometry.of(search_setup(env)))
+    return _load_ppo(name, env.single_observation_space, env.single_action_space, cells)
 
 
 def load_team(name: str, env: Any) -> dict[str, Policy]:
@@ -49,32 +51,13 @@ def short_name(policy: str) -> str:
     return f"{kind}: {Path(model).name}" if model else policy
 
 
-def _check_spaces(name: str, model: Any, observation_space: Any, action_space: Any) -> None:
-    """ValueError where an SB3 model's spaces are not the env's (by type and shape)."""
-    # a waypoint or cell policy's predict speaks the env's actions, whatever it samples
-    commands = getattr(model.policy, "env_action_space", model.action_space)
-    for what, theirs, ours in (
-        ("observation", model.observation_space, observation_space),
-        ("action", commands, action_space),
-    ):
-        if type(theirs) is not type(ours) or theirs.shape != ours.shape:
-            raise ValueError(
-                f"policy {name!r}: incompatible with this env: the model's {what} space is "
-                f"{theirs}, the env's {ours}"
-            )
-
-
-def _load_ppo(name: str, observation_space: Any, action_space: Any) -> Any:
-    """``ppo:PATH``: an SB3 PPO model, checked against the env's spaces."""
+def _load_ppo(
+    name: str, observation_space: Any, action_space: Any, cells: dict[str, Any] | None = None
+) -> Any:
+    """``ppo:PATH``: an SB3 PPO model read weights-only, checked against the env's spaces."""
     path = Path(name[len(PPO_PREFIX) :])
     if not path.is_file():
         raise FileNotFoundError(f"policy {name!r}: no such model file {str(path)!r}")
-    from stable_baselines3 import PPO
+    from .model_files import load_weights_only
 
-    try:
-        model = PPO.load(path, device="cpu")
-    # SB3 reports an unreadable or foreign zip by any of these
-    except (AssertionError, KeyError, TypeError, ValueError, RuntimeError, zipfile.BadZipFile):
-        raise ValueError(f"policy {name!r}: not a stable-baselines3 PPO model file") from None
-    _check_spaces(name, model, observation_space, action_space)
-    return model
+    return load_weights_only(path, observation_space, action_space, cells, name=name)

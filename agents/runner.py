@@ -16,7 +16,10 @@
 A batch of episodes runs until each has ended once: an episode that has ended is ignored
 (its env restarts it, which the runner never reads); the spare envs of the last batch are
 ignored too. Episode k draws from ``seeds[k]`` alone, so the outcomes do not depend on how
-many episodes step together (common random numbers across policies and batch sizes).
+many episodes step together (common random numbers across policies and batch sizes). A policy
+that draws random numbers of its own learns each row's episode seed before a batch starts
+through an optional ``seed_episodes(seeds)`` method (one seed per row of ``predict``'s batch),
+so that its draws, too, depend on the episode alone (:class:`baselines.RandomWalk`).
 """
 
 from __future__ import annotations
@@ -131,6 +134,13 @@ class _Driver(Protocol):
     def end(self, rows: NDArray[np.intp]) -> _End: ...
 
 
+def _seed_episodes(policy: Any, seeds: Sequence[int]) -> None:
+    """Tell a policy with draws of its own the seed of each row's next episode."""
+    hook = getattr(policy, "seed_episodes", None)
+    if callable(hook):
+        hook(list(seeds))
+
+
 def _n_targets(env: Any) -> int:
     engine = getattr(getattr(env, "unwrapped", env), "engine", None)
     return int(getattr(engine, "n_targets", 1))
@@ -144,7 +154,9 @@ class _VectorDriver:
         self.width, self.n_targets = env.num_envs, _n_targets(env)
 
     def reset(self, seeds: list[int]) -> None:
-        self.obs, _ = self.env.reset(seed=seeds + [seeds[0]] * (self.width - len(seeds)))
+        row_seeds = seeds + [seeds[0]] * (self.width - len(seeds))
+        _seed_episodes(self.policy, row_seeds)
+        self.obs, _ = self.env.reset(seed=row_seeds)
         self.state: Any = None
         self.starts = np.ones(self.width, dtype=bool)
 
@@ -183,6 +195,8 @@ class _SB3Driver:
                 f"seeds: an SB3 VecEnv seeds its episodes s, s + 1, ...: a batch's seeds must "
                 f"be consecutive, got {seeds}"
             )
+        # slot e A + a: device a of episode e, seeded seeds[0] + e
+        _seed_episodes(self.policy, np.repeat(np.arange(self.width) + seeds[0], self.agents))
         self.venv.seed(seeds[0])
         self.obs = self.venv.reset()
         self.state: Any = None
@@ -225,6 +239,8 @@ class _FleetDriver:
         self.n_targets = _n_targets(env)
 
     def reset(self, seeds: list[int]) -> None:
+        for policy in {id(p): p for p in self.team.values()}.values():
+            _seed_episodes(policy, seeds[:1])
         self.obs, _ = self.env.reset(seed=seeds[0])
         self.states: dict[str, Any] = dict.fromkeys(self.env.agents)
         self.start = np.ones(1, dtype=bool)

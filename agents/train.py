@@ -33,6 +33,7 @@ SubSearch-v0 as any SB3 model does: ``PPO.load("model.zip").predict(obs)``.
 from __future__ import annotations
 
 import datetime as dt
+import io
 import json
 import platform
 import subprocess
@@ -71,6 +72,7 @@ from .callbacks import (
 )
 from .cells import CellActions, CellGeometry, CellPolicy
 from .config import EnvSection, TrainConfig, load_train_config
+from .model_files import model_layout, read_meta, verified_checkpoint
 from .pretrain import dagger
 
 __all__ = [
@@ -92,6 +94,12 @@ CONFIG_ATTRIBUTE = "subsearch_train_config"
 # only these may change when a run is resumed: how long it runs and how it is kept
 RESUMABLE_CHANGES = ("ppo.total_timesteps", "train.")
 _ACTIVATIONS = {"tanh": torch.nn.Tanh, "relu": torch.nn.ReLU}
+# the policy class (agents.model_files.KNOWN_POLICIES) each ppo.actions trains
+_POLICY_OF_ACTIONS = {
+    "cell": "CellPolicy",
+    "waypoint": "WaypointPolicy",
+    "native": "ActorCriticPolicy",
+}
 
 
 class TrainingInterrupted(KeyboardInterrupt):
@@ -255,7 +263,7 @@ def _write_meta(out_dir: Path, segment: dict[str, Any], index: int | None = None
     appended, or replacing segment ``index``; returns its index."""
     path = out_dir / "meta.json"
     if path.is_file():
-        meta = json.loads(path.read_text())
+        meta = read_meta(path)
     else:
         commit, dirty = _git_commit()
         meta = {
@@ -278,9 +286,43 @@ def _write_meta(out_dir: Path, segment: dict[str, Any], index: int | None = None
     return index
 
 
-def _open_run(config: TrainConfig, out_dir: Path, resume: bool) -> Path | None:
+def _check_checkpoint(path: Path, blob: bytes, config: TrainConfig) -> None:
+    """Refuse a checkpoint whose architecture or step count does not fit the run's config
+    (read from its JSON, unpickling nothing)."""
+    layout, p = model_layout(blob, str(path)), config.ppo
+    kwargs = layout.policy_kwargs
+    activation = _ACTIVATIONS[p.activation].__name__
+    for what, found, field, wanted in (
+        ("policy", layout.policy_class, "actions", _POLICY_OF_ACTIONS[p.actions]),
+        ("net_arch", kwargs.get("net_arch"), "net_arch", list(p.net_arch)),
+        ("activation", kwargs.get("activation_fn"), "activation", activation),
+        ("log_std_init", kwargs.get("log_std_init"), "log_std_init", p.log_std_init),
+    ):
+        if found != wanted:
+            raise ConfigError(
+                f"{path}: its {what} is {found!r}, but the run's ppo.{field} = "
+                f"{getattr(p, field)!r} builds {wanted!r}: not a checkpoint of this config"
+            )
+    if layout.num_timesteps > p.total_timesteps:
+        raise ConfigError(
+            f"{path}: holds {layout.num_timesteps:,} steps, more than ppo.total_timesteps = "
+            f"{p.total_timesteps:,}; resume with a total of at least {layout.num_timesteps}"
+        )
+
+
+def _load_checkpoint(path: Path, blob: bytes, venv: VecEnv, device: str) -> PPO:
+    """PPO.load of a verified checkpoint's bytes (those hashed: no second read of the file)."""
+    try:
+        return PPO.load(io.BytesIO(blob), env=venv, device=device)
+    # SB3 reports a zip it cannot load, or spaces that differ from the env's, by any of these
+    except (AssertionError, KeyError, TypeError, ValueError, RuntimeError) as exc:
+        first = (str(exc).strip().splitlines() or [type(exc).__name__])[0]
+        raise ConfigError(f"{path}: cannot resume from it ({first})") from None
+
+
+def _open_run(config: TrainConfig, out_dir: Path, resume: bool) -> tuple[Path, bytes] | None:
     """Check ``out_dir`` for a fresh run or a resume and write the config into it; returns the
-    checkpoint to resume from (None for a fresh run)."""
+    checkpoint to resume from and its verified bytes (None for a fresh run)."""
     checkpoint = latest_checkpoint(out_dir / "checkpoints")
     if resume:
         if checkpoint is None:
@@ -288,13 +330,15 @@ def _open_run(config: TrainConfig, out_dir: Path, resume: bool) -> Path | None:
                 f"{out_dir / 'checkpoints'}: no checkpoint to resume from; start without resume"
             )
         _check_resumable(load_train_config(out_dir / "config.yaml"), config, out_dir)
+        blob = verified_checkpoint(checkpoint, out_dir / "meta.json")
+        _check_checkpoint(checkpoint, blob, config)
     elif checkpoint is not None or (out_dir / "model.zip").exists():
         raise ConfigError(
             f"{out_dir}: already holds a training run; resume it or choose another directory"
         )
     out_dir.mkdir(parents=True, exist_ok=True)
     (out_dir / "config.yaml").write_text(yaml.safe_dump(to_mapping(config), sort_keys=False))
-    return checkpoint
+    return (checkpoint, blob) if resume else None
 
 
 def train(
@@ -314,7 +358,7 @@ def train(
     raises :class:`TrainingInterrupted`. ``callbacks`` run after the run's own.
     """
     out_dir = Path(out_dir)
-    checkpoint = _open_run(config, out_dir, resume)
+    checkpoint = _open_run(config, out_dir, resume)  # verified: the run's own, fitting config
     set_threads(config.train.torch_threads, config.train.env_threads)
 
     p, run = config.ppo, config.train
@@ -323,7 +367,7 @@ def train(
     started_at = dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds")
     pretrained: dict[str, Any] = {}
     if checkpoint is not None:
-        model = PPO.load(checkpoint, env=venv, device=p.device)
+        model = _load_checkpoint(*checkpoint, venv, p.device)
     else:
         model = new_model(config, venv)
         if p.pretrain_steps:
@@ -336,7 +380,10 @@ def train(
 
     bar = ProgressBar() if progress else None
     checkpointer = Checkpointer(
-        out_dir / "checkpoints", run.checkpoint_every_steps, run.keep_checkpoints
+        out_dir / "checkpoints",
+        run.checkpoint_every_steps,
+        run.keep_checkpoints,
+        out_dir / "meta.json",
     )
     evaluation = HeldOutEval(
         make_vec_env(config.env, run.eval_episodes, run.eval_seed),

@@ -212,9 +212,10 @@ class BaselinePolicy(ABC):
     def __init__(self, setup: SearchSetup) -> None:
         self.setup = setup
 
-    def initial_state(self, n: int) -> NDArray[np.float64]:
-        """State rows (n, state_size) of envs starting an episode."""
-        return np.zeros((n, self.state_size))
+    def initial_state(self, rows: NDArray[np.intp], n: int) -> NDArray[np.float64]:
+        """State rows (len(rows), state_size) of the envs ``rows`` of a batch of ``n`` that
+        start an episode."""
+        return np.zeros((rows.size, self.state_size))
 
     @abstractmethod
     def act(
@@ -244,12 +245,12 @@ class BaselinePolicy(ABC):
             )
         n = batch.shape[0]
         if state is None:
-            rows = self.initial_state(n)
+            rows = self.initial_state(np.arange(n), n)
         else:
             rows = np.array(state, dtype=np.float64).reshape(n, self.state_size)
             if episode_start is not None:
                 starts = np.broadcast_to(np.asarray(episode_start, dtype=bool), (n,))
-                rows[starts] = self.initial_state(int(starts.sum()))
+                rows[starts] = self.initial_state(np.flatnonzero(starts), n)
         xy, heading = self.setup.decode(batch)
         actions = self.act(xy, heading, batch, rows).astype(np.float32)
         next_state = rows if self.state_size else None

@@ -8,11 +8,16 @@ track rarely re-sweeps itself), and at the box's edge turns to a random heading 
 in. From outside the box (the transit from the host ship) it heads for the box's centre.
 The box is the cloud's north-east bounding box: where the target can be.
 
-Its draws come from its own generator, seeded at construction: reproducible for the same seed
-and the same batch layout.
+Each episode draws from its own generator, seeded by the episode's seed (and the walk's
+``seed``), which the runner announces through :meth:`RandomWalk.seed_episodes` before a batch
+starts: an episode walks the same whatever batch it runs in and however many episodes step
+together. Without an announced seed (``predict`` called by other code) a starting row draws
+from a generator spawned from the walk's ``seed``: reproducible for the same batch layout.
 """
 
 from __future__ import annotations
+
+from collections.abc import Sequence
 
 import numpy as np
 from numpy.typing import NDArray
@@ -22,6 +27,9 @@ from .base import BaselinePolicy, SearchSetup
 __all__ = ["RandomWalk"]
 
 _TRIES = 16  # random headings tried at the edge before heading for the centre
+# spawn keys that keep the walk's streams apart from the env's: the env draws an episode from
+# default_rng(seed), and SeedSequence(seed) equals SeedSequence([seed, 0])
+_EPISODE_STREAM, _SPARE_STREAM = 0x52570001, 0x52570002
 
 
 def _bearing(angle_rad: NDArray) -> NDArray[np.float64]:
@@ -35,13 +43,32 @@ class RandomWalk(BaselinePolicy):
 
     def __init__(self, setup: SearchSetup, seed: int = 0) -> None:
         super().__init__(setup)
-        self.rng = np.random.default_rng(seed)
+        self.seed = int(seed)
+        self._spawner = np.random.SeedSequence(self.seed, spawn_key=(_SPARE_STREAM,))
+        self._episode_seeds: list[int] = []  # row -> the seed of the episode it starts next
+        self._rngs: list[np.random.Generator] = []  # row -> its episode's generator
         self.low = setup.cloud_xy.min(axis=0)
         self.high = setup.cloud_xy.max(axis=0)
         self.mean_run_m = max(0.5 * float(np.min(self.high - self.low)), setup.step_m)
 
-    def initial_state(self, n: int) -> NDArray[np.float64]:
-        return self.rng.uniform(0.0, 2.0 * np.pi, (n, 1))
+    def seed_episodes(self, seeds: Sequence[int]) -> None:
+        """The seeds of the episodes that rows 0, 1, ... start next (the runner's hook)."""
+        self._episode_seeds = [int(s) for s in seeds]
+
+    def _row_rng(self, row: int) -> np.random.Generator:
+        if row < len(self._episode_seeds):
+            episode = self._episode_seeds[row]
+            return np.random.default_rng(
+                np.random.SeedSequence(episode, spawn_key=(_EPISODE_STREAM, self.seed))
+            )
+        return np.random.default_rng(self._spawner.spawn(1)[0])
+
+    def initial_state(self, rows: NDArray[np.intp], n: int) -> NDArray[np.float64]:
+        if len(self._rngs) != n:
+            self._rngs = [np.random.default_rng(self._spawner.spawn(1)[0]) for _ in range(n)]
+        for row in rows:
+            self._rngs[row] = self._row_rng(int(row))
+        return np.array([[self._rngs[r].uniform(0.0, 2.0 * np.pi)] for r in rows]).reshape(-1, 1)
 
     def _inside(self, xy: NDArray) -> NDArray[np.bool_]:
         return np.all((xy >= self.low) & (xy <= self.high), axis=-1)
@@ -49,15 +76,22 @@ class RandomWalk(BaselinePolicy):
     def act(
         self, xy: NDArray, heading: NDArray, obs: NDArray, state: NDArray
     ) -> NDArray[np.float64]:
-        n = xy.shape[0]
+        rngs = self._rngs
+        if len(rngs) != xy.shape[0]:  # state given without a start: rows not seeded here
+            self.initial_state(np.arange(0), xy.shape[0])
+            rngs = self._rngs
         run = self.setup.step_m
         course = state[:, 0].copy()
-        tumble = self.rng.random(n) < run / self.mean_run_m
-        course[tumble] = self.rng.uniform(0.0, 2.0 * np.pi, int(tumble.sum()))
+        # every row draws from its own episode's generator, in the same order each step
+        tumble = np.array([g.random() for g in rngs]) < run / self.mean_run_m
+        for row in np.flatnonzero(tumble):
+            course[row] = rngs[row].uniform(0.0, 2.0 * np.pi)
         inside = self._inside(xy)
         leaving = inside & ~self._inside(xy + run * _bearing(course))
         if leaving.any():
-            tries = self.rng.uniform(0.0, 2.0 * np.pi, (int(leaving.sum()), _TRIES))
+            tries = np.array(
+                [rngs[r].uniform(0.0, 2.0 * np.pi, _TRIES) for r in np.flatnonzero(leaving)]
+            )
             stays = self._inside(xy[leaving, None] + run * _bearing(tries))
             first = np.argmax(stays, axis=1)
             inward = self._towards_centre(xy[leaving])

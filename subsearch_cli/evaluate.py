@@ -43,14 +43,25 @@ def _device_list(text: str) -> tuple[str, ...]:
     return names
 
 
+TRUST_NOTE = (
+    "Model zips are pickles, to be loaded only from sources you trust. ppo:PATH is read "
+    "weights-only: nothing in the zip is unpickled; its policy class must be one of this "
+    "project's, its layout and spaces are checked against the env, and policy.pth is read by "
+    "torch.load(weights_only=True). Still trusted: torch's weights-only loader and the "
+    "weights themselves (a foreign model can search badly, not run code)."
+)
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """The options of ``subsearch evaluate``."""
+    parser.epilog = TRUST_NOTE
     parser.add_argument(
         "--policy",
         required=True,
         metavar="NAME[,NAME...]",
-        help=f"policies to compare: {', '.join(BASELINES)} or ppo:PATH (an SB3 PPO zip); "
-        "circular is always run, as the reference of the paired differences. With --devices: "
+        help=f"policies to compare: {', '.join(BASELINES)} or ppo:PATH (an SB3 PPO zip, read "
+        "weights-only: see below); circular is always run, as the reference of the paired "
+        "differences. With --devices: "
         f"fleet policies, {', '.join(MULTI_BASELINES)} or ppo:PATH (a shared-policy model)",
     )
     parser.add_argument("--scenario", default="ionian", help="shipped scenario name or YAML path")

@@ -24,8 +24,17 @@ __all__ = ["add_arguments", "run"]
 EXIT_INTERRUPTED = 130  # the shell's status for a run stopped by SIGINT
 
 
+TRUST_NOTE = (
+    "Model zips (model.zip, best_model.zip, checkpoints/) are pickles: loading one with "
+    "PPO.load runs any code it holds, so load them only from sources you trust. --resume "
+    "loads only a checkpoint this run wrote (its sha256 recorded in meta.json) whose "
+    "architecture and step count fit the config."
+)
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """The options of ``subsearch train``."""
+    parser.epilog = TRUST_NOTE
     parser.add_argument(
         "--config",
         type=Path,
@@ -35,7 +44,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--out", type=Path, required=True, metavar="DIR", help="run directory")
     parser.add_argument(
-        "--resume", action="store_true", help="continue the run in --out from its checkpoint"
+        "--resume",
+        action="store_true",
+        help="continue the run in --out from its newest checkpoint (only one the run wrote "
+        "itself: see below)",
     )
     parser.add_argument(
         "--total-timesteps",

@@ -395,7 +395,8 @@ def load_scenario(name_or_path: str | Path = "ionian") -> Scenario:
     try:
         scenario = from_mapping(Scenario, _scenario_mapping(path))
     except ConfigError as exc:
-        raise ConfigError(f"{path}: {exc}") from None
+        named = str(exc).startswith(f"{path}:")  # load_yaml's errors name the file already
+        raise ConfigError(str(exc) if named else f"{path}: {exc}") from None
     from .ocean import build_ocean  # the ocean is built from scenarios: import it late
 
     build_ocean(scenario)
