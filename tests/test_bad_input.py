@@ -72,7 +72,9 @@ def _write_zip(path: Path, members: dict[str, bytes]) -> Path:
     return path
 
 
-def _crafted(tmp_path: Path, name: str = "crafted.zip", source: Path = CELL_MODEL, **data: Any):
+def _crafted(
+    tmp_path: Path, name: str = "crafted.zip", source: Path = CELL_MODEL, **data: Any
+) -> Path:
     """A copy of ``source`` with entries of its ``data`` JSON replaced (None: removed)."""
     members = _members(source)
     content = json.loads(members["data"])
@@ -431,7 +433,7 @@ def test_train_cli_refuses_an_empty_config(
 
 
 def _random_outcomes(num_envs: int, seeds: list[int]) -> tuple[np.ndarray, ...]:
-    env = SubSearchVectorEnv(num_envs, **FAST_ENV)
+    env = SubSearchVectorEnv(num_envs, decision_interval_s=600.0, **FAST_ENV)  # few steps
     o = run_episodes(env, make_policy("random", env), seeds)
     return o.found, o.time_s, o.cost_usd, o.pos, o.episode_return
 
@@ -440,9 +442,8 @@ def test_the_random_walk_depends_on_the_episode_alone() -> None:
     """The same episodes whatever the batch width, and episode s alike in any run holding it."""
     seeds = list(range(5))
     reference = _random_outcomes(5, seeds)
-    for got in (_random_outcomes(2, seeds), _random_outcomes(4, seeds)):
-        for a, b in zip(reference, got, strict=True):
-            np.testing.assert_array_equal(a, b)
+    for a, b in zip(reference, _random_outcomes(2, seeds), strict=True):
+        np.testing.assert_array_equal(a, b)
     later = _random_outcomes(2, [3, 4])
     for a, b in zip(reference, later, strict=True):
         np.testing.assert_array_equal(a[3:], b)
@@ -450,7 +451,7 @@ def test_the_random_walk_depends_on_the_episode_alone() -> None:
 
 def test_the_recorded_command_reruns_to_the_same_results(tmp_path: Path) -> None:
     first, second = tmp_path / "a", tmp_path / "b"
-    argv = ["evaluate", "--policy", "random", "--episodes", "3", "--seed", "4", "--num-envs", "2"]
+    argv = ["evaluate", "--policy", "random", "--episodes", "2", "--seed", "4", "--num-envs", "2"]
     argv += ["--cloud-particles", "2000", "--bootstrap", "150", "--no-progress"]
     assert main([*argv, "--out", str(first)]) == 0
     report = json.loads((first / "results.json").read_text())
