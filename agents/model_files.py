@@ -23,7 +23,6 @@ from __future__ import annotations
 import base64
 import binascii
 import hashlib
-import importlib
 import io
 import json
 import math
@@ -31,6 +30,7 @@ import os
 import pickletools
 import zipfile
 import zlib
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -53,11 +53,12 @@ __all__ = [
     "verified_checkpoint",
 ]
 
-# (module, name) as a pickle names the class -> where to import it from
+# a policy class as a pickle names it (module.name) -> its name; the caller of
+# load_weights_only gives the classes (agents.train holds one, and imports this module)
 KNOWN_POLICIES = {
-    ("stable_baselines3.common.policies", "ActorCriticPolicy"): "ActorCriticPolicy",
-    ("agents.train", "WaypointPolicy"): "WaypointPolicy",
-    ("agents.cells", "CellPolicy"): "CellPolicy",
+    "stable_baselines3.common.policies.ActorCriticPolicy": "ActorCriticPolicy",
+    "agents.train.WaypointPolicy": "WaypointPolicy",
+    "agents.cells.CellPolicy": "CellPolicy",
 }
 # activation_fn as SB3's JSON writes it (str of the class)
 _ACTIVATION_NAMES = ("Tanh", "ReLU", "LeakyReLU", "ELU", "SiLU", "GELU", "Sigmoid")
@@ -111,8 +112,8 @@ def _open_zip(blob: bytes, where: str) -> zipfile.ZipFile:
         ) from None
 
 
-def _class_reference(serialized: Any, where: str) -> tuple[str, str]:
-    """The (module, name) a pickle of a class refers to, read from its opcodes (not run)."""
+def _class_reference(serialized: Any, where: str) -> str:
+    """The module.name a pickle of a class refers to, read from its opcodes (not run)."""
     try:
         raw = base64.b64decode(str(serialized), validate=True)
         ops = list(pickletools.genops(raw))
@@ -133,7 +134,7 @@ def _class_reference(serialized: Any, where: str) -> tuple[str, str]:
             break
     if reference is None:
         raise ModelFileError(f"{where}: policy_class: not a plain reference to a policy class")
-    return reference
+    return ".".join(reference)
 
 
 def _plain(entry: Any) -> dict[str, Any]:
@@ -208,8 +209,8 @@ def model_layout(blob: bytes, where: str) -> ModelLayout:
     reference = _class_reference(entry[":serialized:"], where)
     if reference not in KNOWN_POLICIES:
         raise ModelFileError(
-            f"{where}: policy class {'.'.join(reference)}: not one of this project's "
-            f"({', '.join('.'.join(k) for k in KNOWN_POLICIES)})"
+            f"{where}: policy class {reference}: not one of this project's "
+            f"({', '.join(KNOWN_POLICIES)})"
         )
     policy_class = KNOWN_POLICIES[reference]
     if data.get("use_sde", False) is not False:
@@ -309,13 +310,6 @@ def _state_dict(archive: zipfile.ZipFile, where: str) -> dict[str, Any]:
     return state
 
 
-def _policy_class(name: str) -> type:
-    for (module, cls), known in KNOWN_POLICIES.items():
-        if known == name:
-            return getattr(importlib.import_module(module), cls)
-    raise AssertionError(name)
-
-
 def _constant_lr(_: float) -> float:
     return 0.0  # the optimizer SB3 builds with the policy is never stepped here
 
@@ -324,13 +318,15 @@ def load_weights_only(
     path: str | Path,
     observation_space: spaces.Space,
     action_space: spaces.Space,
+    policy_classes: Mapping[str, type],
     cells: dict[str, Any] | None = None,
     name: str | None = None,
 ) -> WeightsOnlyModel:
     """The policy of the model zip ``path``, built from this project's classes and the env's
     spaces, its weights loaded weights-only (module docstring); nothing in it is unpickled.
 
-    ``action_space`` is the env's (what ``predict`` returns); ``cells`` a cell policy's
+    ``action_space`` is the env's (what ``predict`` returns); ``policy_classes`` maps each
+    name of :data:`KNOWN_POLICIES`' values to its class; ``cells`` a cell policy's
     :class:`~agents.cells.CellGeometry` as a dict (default: the one saved with the model).
     ``name`` names the policy in errors (default: ``path``).
     """
@@ -348,7 +344,7 @@ def load_weights_only(
     kwargs = dict(layout.policy_kwargs)
     if "activation_fn" in kwargs:
         kwargs["activation_fn"] = getattr(torch.nn, kwargs["activation_fn"])
-    cls = _policy_class(layout.policy_class)
+    cls = policy_classes[layout.policy_class]
     _check_space("observation", layout.observation_space, observation_space, name)
     own_actions = action_space
     if layout.policy_class == "CellPolicy":

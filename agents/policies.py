@@ -58,6 +58,11 @@ def _load_ppo(
     path = Path(name[len(PPO_PREFIX) :])
     if not path.is_file():
         raise FileNotFoundError(f"policy {name!r}: no such model file {str(path)!r}")
-    from .model_files import load_weights_only
+    from stable_baselines3.common.policies import ActorCriticPolicy
 
-    return load_weights_only(path, observation_space, action_space, cells, name=name)
+    from .cells import CellPolicy
+    from .model_files import load_weights_only
+    from .train import WaypointPolicy
+
+    classes = {c.__name__: c for c in (ActorCriticPolicy, CellPolicy, WaypointPolicy)}
+    return load_weights_only(path, observation_space, action_space, classes, cells, name=name)

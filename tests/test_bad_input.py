@@ -495,4 +495,4 @@ def test_load_weights_only_names_the_file_it_cannot_read(
 ) -> None:
     missing = tmp_path / "gone.zip"
     with pytest.raises(ModelFileError, match="gone.zip"):
-        load_weights_only(missing, env.single_observation_space, env.single_action_space)
+        load_weights_only(missing, env.single_observation_space, env.single_action_space, {})
