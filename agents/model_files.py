@@ -37,6 +37,7 @@ from typing import Any
 
 import numpy as np
 from gymnasium import spaces
+from gymnasium.spaces.utils import flatdim
 
 from subsearch_env.config import ConfigError
 
@@ -363,11 +364,37 @@ def load_weights_only(
             state = _state_dict(archive, f"policy {name!r}")
         except (zipfile.BadZipFile, zlib.error, OSError, EOFError) as exc:
             raise ModelFileError(f"policy {name!r}: policy.pth: unreadable ({exc})") from None
+    held = sum(t.numel() for t in state.values())
+    needed = _hidden_weights(kwargs.get("net_arch", [64, 64]), flatdim(observation_space))
+    if needed > held:  # checked before building it: a crafted net_arch could ask for terabytes
+        raise ModelFileError(
+            f"policy {name!r}: policy.pth holds {held:,} numbers, its net_arch needs at least "
+            f"{needed:,}: it does not fit the architecture its data declares"
+        )
     policy = cls(observation_space, own_actions, _constant_lr, use_sde=False, **kwargs)
     _check_fit(policy.state_dict(), state, name)
     policy.load_state_dict(state, strict=True)
     policy.set_training_mode(False)
     return WeightsOnlyModel(policy, layout.num_timesteps)
+
+
+def _hidden_weights(net_arch: Any, inputs: int) -> int:
+    """The weights and biases of the hidden layers of ``net_arch`` (policy and value nets)."""
+    chains = (
+        [net_arch.get("pi", []), net_arch.get("vf", [])]
+        if isinstance(net_arch, dict)
+        else [
+            net_arch,
+            net_arch,
+        ]
+    )
+    total = 0
+    for widths in chains:
+        previous = inputs
+        for width in widths:
+            total += (previous + 1) * width
+            previous = width
+    return total
 
 
 def _saved_cells(saved: dict[str, Any], name: str) -> dict[str, Any]:

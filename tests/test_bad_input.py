@@ -134,6 +134,10 @@ def test_a_crafted_pickle_is_never_run_by_evaluate(tmp_path: Path, env: SubSearc
         ({"policy_class": None}, "data: no policy_class"),
         ({"policy_kwargs": {"features_extractor_class": "x"}}, "features_extractor_class"),
         ({"policy_kwargs": {"net_arch": [10**6]}}, r"net_arch = \[1000000\]: must list"),
+        (
+            {"policy_kwargs": {"net_arch": [8192] * 32}},
+            "holds 121,826 numbers, its net_arch needs at least 4,165,074,944",
+        ),
         ({"policy_kwargs": {"activation_fn": "<class 'os.system'>"}}, "activation_fn"),
         ({"policy_kwargs": {"log_std_init": "nan"}}, "log_std_init = 'nan': not a number"),
         ({"use_sde": True}, "use_sde"),
@@ -172,7 +176,7 @@ def test_policy_pth_must_be_weights_of_the_declared_architecture(
         ("not a state_dict of named tensors", _policy_pth([1, 2])),
         (
             "does not fit the architecture.*mlp_extractor",
-            _policy_pth({**state, "mlp_extractor.policy_net.0.weight": torch.zeros(3, 3)}),
+            _policy_pth({**state, "mlp_extractor.policy_net.0.weight": torch.zeros(128, 300)}),
         ),
         (
             "does not fit the architecture.*missing action_net.bias",
