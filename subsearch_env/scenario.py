@@ -397,4 +397,5 @@ def read_scenario(name_or_path: str | Path = "ionian") -> Scenario:
     try:
         return from_mapping(Scenario, _scenario_mapping(path))
     except ConfigError as exc:
-        raise ConfigError(f"{path}: {exc}") from None
+        named = str(exc).startswith(f"{path}:")  # load_yaml's errors name the file already
+        raise ConfigError(str(exc) if named else f"{path}: {exc}") from None
