@@ -36,9 +36,9 @@ from agents.runner import run_episodes
 from agents.train import train
 from baselines import make_policy
 from subsearch_cli import main
+from subsearch_env import load_scenario
 from subsearch_env.config import ConfigError, load_yaml, to_mapping
 from subsearch_env.envs import SubSearchVectorEnv
-from subsearch_env.scenario import load_scenario
 
 MODELS = Path(__file__).resolve().parents[1] / "agents" / "models"
 CELL_MODEL = MODELS / "ppo_ionian_rov.zip"  # cell actions, net_arch [128, 128], 2,000,128 steps
