@@ -97,6 +97,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Evaluate and write the results; 0 on success, 2 (message on stderr) for bad input."""
+    if "ppo:" in args.policy:
+        _one_torch_thread()
     if args.devices is not None:
         return _run_fleet(args)
     if args.targets != 1:
@@ -151,3 +153,12 @@ def _run_fleet(args: argparse.Namespace) -> int:
     except (ConfigError, ValueError, OSError) as exc:
         return _error(str(exc))
     return _report(args.out, "team_summary.md", FLEET_OUTPUT_FILES, result.report["wall_s"])
+
+
+def _one_torch_thread() -> None:
+    """A policy's forward pass is a few small matrix products a step: a second torch thread
+    only contends with the env's (0.12 against 0.66 ms for a 128 x 232 -> 64 layer on 2
+    loaded cores)."""
+    import torch
+
+    torch.set_num_threads(1)
