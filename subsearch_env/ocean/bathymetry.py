@@ -17,6 +17,12 @@ LAT_NAMES = ("lat", "latitude", "y")
 LON_NAMES = ("lon", "longitude", "x")
 DATA_NAMES = ("elevation", "z", "rose", "depth", "band1")
 _NETCDF3_MAGIC = (b"CDF\x01", b"CDF\x02")
+# Earth's relief: Everest (8,849 m) to the Challenger Deep (10,935 m), with room to spare.
+MAX_HEIGHT_M = 9000.0
+MAX_DEPTH_M = 11500.0
+# Fill values that writers use when a file does not declare its own: NetCDF's default for
+# floats, shorts and ints, and GDAL's for shorts. A grid holding one has unfilled cells.
+UNDECLARED_FILLS = (9.969209968386869e36, -32767, -32768, -2147483647)
 _HDF5_MAGIC = b"\x89HDF\r\n\x1a\n"
 
 
@@ -105,6 +111,7 @@ class Bathymetry:
                 f"{self.source}: depth_m has {np.count_nonzero(~np.isfinite(self.depth_m))} "
                 "non-finite values"
             )
+        check_depth_range(self.depth_m, self.source, "depth_m")
 
     @property
     def bounds(self) -> tuple[float, float, float, float]:
@@ -123,6 +130,41 @@ class Bathymetry:
         lat, lon = np.broadcast_arrays(np.asarray(lat_deg, dtype=np.float64), wrap_lon(lon_deg))
         check_inside(self.lat_deg, self.lon_deg, lat, lon, f"the bathymetry grid {self.source}")
         return np.asarray(bilinear(self.lat_deg, self.lon_deg, self.depth_m, lat, lon))
+
+
+def check_depth_range(depth_m: np.ndarray, source: str, name: str) -> None:
+    """ValueError, naming ``source`` and ``name``, unless every depth (m, positive down) lies
+    between MAX_HEIGHT_M above the sea and MAX_DEPTH_M below it."""
+    bad = (depth_m < -MAX_HEIGHT_M) | (depth_m > MAX_DEPTH_M)
+    if bad.any():
+        first = tuple(int(k) for k in np.argwhere(bad)[0])
+        raise ValueError(
+            f"{source}: {name} has {int(bad.sum())} cells outside Earth's relief "
+            f"({MAX_HEIGHT_M:.0f} m high to {MAX_DEPTH_M:.0f} m deep), e.g. a depth of "
+            f"{float(depth_m[first]):.6g} m at index {first}; check its units, sign and fill values"
+        )
+
+
+def _check_fills(raw: np.ndarray, attrs: dict, path: Path, name: str) -> None:
+    """ValueError if ``raw`` holds a common fill value that ``attrs`` does not declare."""
+    keys = [key for key in ("_FillValue", "missing_value") if key in attrs]
+    declared_values = np.concatenate([np.atleast_1d(attrs[key]) for key in keys] or [[]])
+    for fill in dict.fromkeys(UNDECLARED_FILLS):
+        if np.isin(fill, declared_values):
+            continue
+        if np.issubdtype(raw.dtype, np.integer):
+            info = np.iinfo(raw.dtype)
+            if not info.min <= fill <= info.max or isinstance(fill, float):
+                continue
+            hits = raw == fill
+        else:
+            hits = np.isclose(raw, fill, rtol=1e-6, atol=0.0)
+        if hits.any():
+            raise ValueError(
+                f"{path}: {name} has {int(hits.sum())} cells of {fill:g}, a fill value its "
+                "attributes do not declare; declare it as _FillValue (and fill the gaps) or "
+                "cut a box without them"
+            )
 
 
 def _text(attrs: dict, key: str) -> str | None:
@@ -171,6 +213,7 @@ def _unpack(var: object, path: Path, name: str) -> np.ndarray:
     raw = np.asarray(var.data)
     data = raw.astype(np.float64)
     attrs = var._attributes
+    _check_fills(raw, attrs, path, name)
     for key in ("_FillValue", "missing_value"):
         if key in attrs:
             for fill in np.atleast_1d(attrs[key]):
@@ -253,6 +296,7 @@ def load_bathymetry(path: str | Path, *, variable: str | None = None,
     if transpose:
         values = values.T
     depth = values if down else -values
+    check_depth_range(depth, str(path), variable)
 
     if lat[0] > lat[-1]:
         lat, depth = lat[::-1], depth[::-1]
