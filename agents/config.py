@@ -16,7 +16,8 @@ from typing import Any, Literal
 
 from subsearch_env.config import Config, ConfigError, bounded, from_mapping, load_yaml, to_mapping
 from subsearch_env.drift.interaction import ConvoyConfig
-from subsearch_env.envs.types import EnvConfig
+from subsearch_env.envs.types import EnvConfig, ObsLayout
+from subsearch_env.resources import check_bytes, check_threads
 
 __all__ = [
     "DEFAULT_CONFIG",
@@ -161,6 +162,10 @@ class RunSection(Config):
     torch_threads: int = bounded(1, ge=1)
     env_threads: int = bounded(1, ge=1)  # numba threads of the env's compiled step
 
+    def validate(self) -> None:
+        check_threads("torch_threads", self.torch_threads)
+        check_threads("env_threads", self.env_threads)
+
 
 @dataclass(frozen=True)
 class TrainConfig(Config):
@@ -189,6 +194,7 @@ class TrainConfig(Config):
                 f"ppo.actions = {self.ppo.actions!r}: needs env.config.action_type = 'continuous' "
                 f"(the waypoint becomes a velocity command), got {self.env.config.action_type!r}"
             )
+        self._check_rollout_bytes()
         reward = self.env.config.reward
         if reward.shaping_scale > 0.0 and reward.shaping_gamma != self.ppo.gamma:
             raise ConfigError(
@@ -204,6 +210,23 @@ class TrainConfig(Config):
                 f"{eval_seeds[1]}) overlap the training seeds [{train_seeds[0]}, "
                 f"{train_seeds[1]}): held-out episodes must come from other seeds"
             )
+
+
+    def rollout_bytes(self) -> int:
+        """Memory of SB3's rollout buffer: per decision of each of n_envs x devices SB3 envs,
+        the observation, the action and six scalars (reward, return, value, ...), float32."""
+        obs = self.env.config.observation
+        obs_size = ObsLayout.of(obs.coarse_cells, obs.window_cells, self.env.n_agents).size
+        per_decision = 4 * (obs_size + 2 + 6)
+        return self.ppo.n_steps * self.ppo.n_envs * self.env.n_agents * per_decision
+
+    def _check_rollout_bytes(self) -> None:
+        p = self.ppo
+        check_bytes(
+            "ppo.n_steps", p.n_steps,
+            f"a rollout of n_envs x n_steps = {p.n_envs * p.n_steps:.3g} decisions",
+            self.rollout_bytes(), "lower ppo.n_steps or ppo.n_envs",
+        )  # fmt: skip
 
 
 def load_train_config(path: str | Path = DEFAULT_CONFIG) -> TrainConfig:

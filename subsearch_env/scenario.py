@@ -2,9 +2,10 @@
 
 A scenario YAML (``configs/ionian.yaml`` is the default) maps 1:1 onto :class:`Scenario`;
 unknown keys, wrong types, non-finite numbers and out-of-range values raise
-:class:`~subsearch_env.config.ConfigError` naming the field. Directions are degrees clockwise
-from north; positions are metres in the local NED frame at the host ship (x north, y east,
-z down).
+:class:`~subsearch_env.config.ConfigError` naming the field. The dataclasses' defaults are the
+Ionian scenario's, so a field a YAML leaves out takes its ``ionian.yaml`` value. Directions are
+degrees clockwise from north; positions are metres in the local NED frame at the host ship
+(x north, y east, z down).
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from typing import Literal
 import numpy as np
 
 from .config import Config, ConfigError, bounded, from_mapping, load_yaml
+from .resources import format_bytes
 
 __all__ = [
     "RANDOMISABLE",
@@ -38,6 +40,16 @@ __all__ = [
     "scenario_path",
     "shipped_scenarios",
 ]
+
+
+# Physical bounds of a scenario's fields: no real vehicle or drift comes near them, and past
+# them the drift overflows or asks for more steps than it could take.
+MAX_HULL_LENGTH_M = 200.0
+MAX_HULL_WIDTH_M = 50.0
+VEHICLE_DENSITY_KGPM3 = (300.0, 8000.0)  # mass / displacement: foam-filled hull .. solid steel
+MAX_REST_SPEED_MPS = 0.1  # "at rest" below it; the vehicle cruises at 1 m/s
+MAX_DRIFT_TIME_S = 30 * 86400.0
+MAX_DRIFT_STEPS = 1_000_000  # a particle's steps to max_time_s (12 h at 15 s: 2,880)
 
 
 @dataclass(frozen=True)
@@ -70,8 +82,8 @@ class WindConfig(Config):
 class WaveComponent(Config):
     """One wave train of the Stokes drift sum (eq 3); amplitude A is half the wave height."""
 
-    height_m: float = bounded(1.5, ge=0.0, le=30.0)
-    period_s: float = bounded(6.0, gt=0.0, le=30.0)
+    height_m: float = bounded(1.2, ge=0.0, le=30.0)
+    period_s: float = bounded(5.5, gt=0.0, le=30.0)
     toward_deg: float = bounded(135.0, ge=0.0, lt=360.0)
     wavelength_m: float | None = bounded(None, gt=0.0)
 
@@ -92,10 +104,10 @@ class CurrentConfig(Config):
     u(h) = 2.5 u* ln(9 u* h / nu), matched to the profile at the top of the layer.
     """
 
-    speed_mps: float = bounded(0.15, ge=0.0, le=5.0)
-    toward_deg: float = bounded(135.0, ge=0.0, lt=360.0)
-    profile_depth_m: tuple[float, ...] = bounded((0.0,), ge=0.0)
-    profile_factor: tuple[float, ...] = bounded((1.0,), ge=0.0, le=10.0)
+    speed_mps: float = bounded(0.25, ge=0.0, le=5.0)
+    toward_deg: float = bounded(160.0, ge=0.0, lt=360.0)
+    profile_depth_m: tuple[float, ...] = bounded((0.0, 100.0, 300.0, 1000.0, 3000.0), ge=0.0)
+    profile_factor: tuple[float, ...] = bounded((1.0, 0.8, 0.45, 0.25, 0.2), ge=0.0, le=10.0)
     bottom_layer_m: float = bounded(20.0, ge=0.0, le=500.0)
 
     def validate(self) -> None:
@@ -117,7 +129,7 @@ class SeaConfig(Config):
     wind: WindConfig = WindConfig()
     waves: tuple[WaveComponent, ...] = (WaveComponent(),)
     current: CurrentConfig = CurrentConfig()
-    seafloor_friction: float = bounded(0.05, ge=0.0, le=2.0)
+    seafloor_friction: float = bounded(0.1, ge=0.0, le=2.0)
     drag_correction_alpha: float = bounded(1.0, gt=0.0, le=10.0)
     forcing_correction_beta: float = bounded(1.0, ge=0.0, le=10.0)
 
@@ -133,11 +145,11 @@ class SubmersibleConfig(Config):
     """
 
     mass_kg: float = bounded(17000.0, gt=0.0)
-    length_m: float = bounded(7.1, gt=0.0)
-    width_m: float = bounded(2.6, gt=0.0)
-    height_m: float = bounded(3.7, gt=0.0)
+    length_m: float = bounded(7.1, gt=0.0, le=MAX_HULL_LENGTH_M)
+    width_m: float = bounded(2.6, gt=0.0, le=MAX_HULL_WIDTH_M)
+    height_m: float = bounded(3.7, gt=0.0, le=MAX_HULL_WIDTH_M)
     displacement_m3: float = bounded(16.53, gt=0.0)
-    ingress_rate_m3ps: float = bounded(0.002, ge=0.0)
+    ingress_rate_m3ps: float = bounded(0.002, ge=0.0, le=100.0)
     ingress_limit_m3: float = bounded(0.3, ge=0.0)
     ingress_density_kgpm3: float = bounded(1028.0, ge=900.0, le=1100.0)
     dynamics: Literal["physical", "paper"] = "physical"
@@ -148,6 +160,28 @@ class SubmersibleConfig(Config):
     def validate(self) -> None:
         if self.width_m > self.length_m:
             raise ConfigError(f"width_m = {self.width_m}: must be <= length_m = {self.length_m}")
+        # A hull displaces at most its envelope; the mean density lies between a foam-filled
+        # hull and solid steel. Outside these the dynamics overflow to NaN or mean nothing.
+        envelope_m3 = self.hull_envelope_m3
+        if self.displacement_m3 > envelope_m3:
+            raise ConfigError(
+                f"displacement_m3 = {self.displacement_m3}: must be <= the hull envelope "
+                f"{envelope_m3:.4g} m^3 of length_m and width_m"
+            )
+        if self.ingress_limit_m3 > self.displacement_m3:
+            raise ConfigError(
+                f"ingress_limit_m3 = {self.ingress_limit_m3}: must be <= displacement_m3 = "
+                f"{self.displacement_m3} (the water fills the hull at most)"
+            )
+        low, high = VEHICLE_DENSITY_KGPM3
+        density = self.mass_kg / self.displacement_m3
+        if not low <= density <= high:
+            raise ConfigError(
+                f"mass_kg = {self.mass_kg}: a mean density of {density:.4g} kg/m^3 with "
+                f"displacement_m3 = {self.displacement_m3}; must be in [{low:g}, {high:g}] "
+                f"(mass_kg in [{low * self.displacement_m3:.4g}, "
+                f"{high * self.displacement_m3:.4g}])"
+            )
 
     @property
     def radius_m(self) -> float:
@@ -191,7 +225,7 @@ class LossConfig(Config):
     last_known_depth_m: float = bounded(150.0, ge=0.0)
     depth_std_m: float = bounded(20.0, ge=0.0)
     time_since_contact_s: float = bounded(1800.0, ge=0.0)
-    cruise_speed_mps: float = bounded(3.7 / 3.6, ge=0.0, le=20.0)
+    cruise_speed_mps: float = bounded(1.0278, ge=0.0, le=20.0)  # 3.7 km/h
     heading_deg: float | None = bounded(120.0, ge=0.0, lt=360.0)
     heading_std_deg: float = bounded(20.0, ge=0.0, le=180.0)
 
@@ -236,8 +270,33 @@ class IntegrationConfig(Config):
     dt_s: float = bounded(15.0, gt=0.0, le=600.0)
     first_step_s: float = bounded(0.5, gt=0.0, le=600.0)
     max_time_s: float = bounded(12 * 3600.0, gt=0.0)
-    rest_speed_mps: float = bounded(0.002, gt=0.0)
+    rest_speed_mps: float = bounded(0.002, gt=0.0, le=MAX_REST_SPEED_MPS)
     trajectory_every: int = bounded(10, ge=1)
+
+    @property
+    def max_steps(self) -> int:
+        """Steps to ``max_time_s`` at ``dt_s``, the most a particle takes (the ramp aside)."""
+        return math.ceil(self.max_time_s / self.dt_s)
+
+    def trajectory_bytes(self, n_trajectories: int = 1) -> int:
+        """Memory of ``n_trajectories`` tracks of the drift (float64 x, y, z per sample)."""
+        n_samples = math.ceil(self.max_steps / self.trajectory_every) + 20
+        return n_trajectories * n_samples * 3 * 8
+
+    def validate(self) -> None:
+        steps = self.max_time_s / self.dt_s
+        track = format_bytes(self.trajectory_bytes())
+        if self.max_time_s > MAX_DRIFT_TIME_S:
+            raise ConfigError(
+                f"max_time_s = {self.max_time_s!r}: {steps:.3g} steps at dt_s = {self.dt_s}, "
+                f"{track} a tracked particle; at most {MAX_DRIFT_TIME_S:g} s (30 days) of drift"
+            )
+        if steps > MAX_DRIFT_STEPS:
+            raise ConfigError(
+                f"dt_s = {self.dt_s!r}: {steps:.3g} steps to max_time_s = {self.max_time_s:g} s, "
+                f"{track} a tracked particle; at most {MAX_DRIFT_STEPS:.0e} steps "
+                f"(dt_s >= {self.max_time_s / MAX_DRIFT_STEPS:.3g} s)"
+            )
 
 
 @dataclass(frozen=True)

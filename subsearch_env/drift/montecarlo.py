@@ -12,6 +12,7 @@ import numpy as np
 
 from ..config import ConfigError
 from ..ocean import Ocean, build_ocean
+from ..resources import check_bytes
 from ..scenario import Scenario
 from .lanes import integrate
 from .physics import Constants, DriftParams
@@ -20,6 +21,20 @@ from .step import STATUS_NAMES
 __all__ = ["DriftResult", "drift_params", "sample_release", "simulate_drift"]
 
 _CHUNK = 1 << 16  # particles per compiled call: bounds memory and paces the progress bar
+# A particle's arrays: release, forcing, final and the kernel's copy (6 float64 each), the
+# results and their copies, and numpy's temporaries while drawing the release.
+PARTICLE_BYTES = 512
+
+
+def _finite_or_none(value: object) -> object:
+    """``value`` with every non-finite float made None: JSON has no NaN."""
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, dict):
+        return {k: _finite_or_none(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_finite_or_none(v) for v in value]
+    return value
 
 
 @dataclass(frozen=True, eq=False)
@@ -82,7 +97,8 @@ class DriftResult:
             trajectories_m=self.trajectories_m,
             seed=self.seed,
         )
-        (directory / "summary.json").write_text(json.dumps(self.summary(), indent=2) + "\n")
+        summary = json.dumps(_finite_or_none(self.summary()), indent=2, allow_nan=False)
+        (directory / "summary.json").write_text(summary + "\n")
 
 
 def drift_params(scenario: Scenario, ocean: Ocean | None = None) -> DriftParams:
@@ -215,6 +231,18 @@ def sample_release(
     return state, np.hstack(parts)
 
 
+def _check_finite(scenario: Scenario, final: np.ndarray, t_rest: np.ndarray) -> None:
+    """ConfigError if a particle's state overflowed: such a cloud is no result."""
+    bad = ~(np.isfinite(final).all(axis=1) & np.isfinite(t_rest))
+    if bad.any():
+        first = int(np.argmax(bad))
+        raise ConfigError(
+            f"scenario {scenario.name}: {int(bad.sum())} of {bad.size} particles reached a "
+            f"non-finite state (first: particle {first}); the submersible, sea or integration "
+            "fields lie outside what the drift model can integrate"
+        )
+
+
 def simulate_drift(
     scenario: Scenario,
     n_particles: int,
@@ -236,12 +264,22 @@ def simulate_drift(
         raise ConfigError(f"n_particles = {n_particles!r}: must be an integer >= 1")
     if not isinstance(n_trajectories, (int, np.integer)) or not 0 <= n_trajectories <= n_particles:
         raise ConfigError(f"n_trajectories = {n_trajectories!r}: must be in [0, n_particles]")
+    integ = scenario.integration
+    check_bytes(
+        "n_particles", int(n_particles), "the particles' arrays",
+        n_particles * PARTICLE_BYTES, "drift fewer particles",
+    )  # fmt: skip
+    check_bytes(
+        "n_trajectories", int(n_trajectories),
+        f"tracks of {integ.max_steps // integ.trajectory_every + 20} samples each",
+        integ.trajectory_bytes(int(n_trajectories)),
+        "keep fewer tracks, or raise integration.dt_s or integration.trajectory_every",
+    )  # fmt: skip
     ocean = build_ocean(scenario)
     params = drift_params(scenario, ocean)
     rng = np.random.default_rng(seed)
     state0, forcing = sample_release(scenario, ocean, int(n_particles), rng)
     noise_seed = int(rng.integers(0, 2**62))
-    integ = scenario.integration
     n_samples = int(math.ceil(integ.max_time_s / integ.dt_s / integ.trajectory_every)) + 20
     trajectories = np.full((n_trajectories, n_samples, 3), np.nan)
 
@@ -264,6 +302,7 @@ def simulate_drift(
     wall_s = time.perf_counter() - start
     if bar is not None:
         bar.close()
+    _check_finite(scenario, final, t_rest)
     return DriftResult(
         scenario=scenario,
         seed=seed,

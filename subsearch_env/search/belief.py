@@ -49,7 +49,8 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..config import Config, bounded
+from ..config import Config, ConfigError, bounded
+from ..resources import check_bytes, format_bytes
 from .sensors import Sensor, batch_flags, batch_points
 from .update import sum_cells, update_grid, update_particles
 
@@ -136,12 +137,27 @@ def _cloud(points_xy: ArrayLike) -> NDArray[np.float64]:
     return points
 
 
+# Cells of a belief grid: every env holds a float64 weight per cell and the observation
+# rasters as many again, 128 MiB an env at the bound (a 10 km cloud in 2.5 m cells).
+MAX_GRID_CELLS = 1 << 24
+
+
 def grid_covering(points_xy: ArrayLike, cell_m: float, margin_m: float) -> GridSpec:
-    """The smallest grid of ``cell_m`` cells holding every point with ``margin_m`` to spare."""
+    """The smallest grid of ``cell_m`` cells holding every point with ``margin_m`` to spare;
+    ConfigError, before anything is allocated, if it has more than MAX_GRID_CELLS cells."""
     points = _cloud(points_xy)
     lo = points.min(axis=0) - margin_m
     hi = points.max(axis=0) + margin_m
-    n_x, n_y = (np.floor((hi - lo) / cell_m).astype(int) + 1).tolist()
+    shape = np.floor((hi - lo) / cell_m) + 1
+    n_cells = float(shape[0] * shape[1])
+    if not n_cells <= MAX_GRID_CELLS:
+        raise ConfigError(
+            f"belief.cell_m = {cell_m!r}: a grid of {shape[0]:.3g} x {shape[1]:.3g} cells over "
+            f"the cloud and margin_m = {margin_m:g}, {format_bytes(8 * n_cells)} a belief; at "
+            f"most {MAX_GRID_CELLS:.3g} cells (cell_m >= "
+            f"{cell_m * np.sqrt(n_cells / MAX_GRID_CELLS):.3g} m)"
+        )
+    n_x, n_y = shape.astype(int).tolist()
     return GridSpec(
         origin_x_m=float(lo[0]), origin_y_m=float(lo[1]), cell_m=cell_m, n_x=n_x, n_y=n_y
     )
@@ -210,6 +226,10 @@ def belief_prior(particles_xy: ArrayLike, config: BeliefConfig, batch_size: int)
         raise ValueError(f"batch_size = {batch_size}: must be >= 1")
     points = _cloud(particles_xy)
     grid = grid_covering(points, config.cell_m, config.margin_m)
+    per_env = grid.n_x * grid.n_y if config.kind == "grid" else points.shape[0]
+    check_bytes(
+        "batch_size", batch_size, f"beliefs of {per_env} weights each", 8.0 * batch_size * per_env
+    )
     if config.kind == "grid":  # "auto" means particles here: a lone cloud is a fixed scenario
         prior = histogram(points, grid)
         weights = np.repeat(prior[None], batch_size, axis=0)  # writable, even for B = 1
@@ -230,6 +250,11 @@ def particle_belief(
     along_y = (points[:, 1] - grid.origin_y_m) / grid.cell_m - j
     si = np.clip(np.floor(along_x * split).astype(np.int64), 0, split - 1)
     sj = np.clip(np.floor(along_y * split).astype(np.int64), 0, split - 1)
+    n_index = grid.n_x * grid.n_y * split * split
+    check_bytes(
+        "belief.index_split", split, f"a particle index of {n_index} cells", 8.0 * n_index,
+        "lower index_split or raise cell_m",
+    )  # fmt: skip
     key = ((i * grid.n_y + j) * split + si) * split + sj
     order = np.argsort(key, kind="stable")
     counts = np.bincount(key, minlength=grid.n_x * grid.n_y * split * split)
