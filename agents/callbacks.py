@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import signal
 import time
 from collections import deque
@@ -32,6 +31,7 @@ from stable_baselines3.common.vec_env import VecEnv
 from tqdm import tqdm
 
 from baselines import Policy
+from subsearch_env.atomic import atomic_path, write_bytes
 
 from .model_files import record_checkpoint, sha256_hex
 from .runner import EpisodeOutcomes, agents_per_episode, episodes_per_batch, run_episodes
@@ -242,7 +242,7 @@ class HeldOutEval(BaseCallback):
             for k, v in asdict(result).items()
         }
         self.history.append({**record, "wall_s": time.perf_counter() - started})
-        _write_atomic(self.history_path, json.dumps(self.history, indent=1).encode())
+        write_bytes(self.history_path, json.dumps(self.history, indent=1).encode())
         if improved:
             save_atomic(self.model, self.best_path)
         for key, value in record.items():
@@ -381,14 +381,7 @@ def save_atomic(model: BaseAlgorithm, path: Path) -> str:
     """``model.save`` to a temporary file, then rename: an interrupted save leaves no torn zip.
     Returns the sha256 of the bytes written."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.stem}.tmp.zip")
-    model.save(tmp)
-    digest = sha256_hex(tmp.read_bytes())
-    os.replace(tmp, path)
+    with atomic_path(path) as tmp:
+        model.save(tmp)
+        digest = sha256_hex(tmp.read_bytes())
     return digest
-
-
-def _write_atomic(path: Path, data: bytes) -> None:
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_bytes(data)
-    os.replace(tmp, path)

@@ -15,6 +15,7 @@ import json
 from pathlib import Path
 
 from subsearch_env import load_scenario, simulate_drift
+from subsearch_env.atomic import write_text
 from subsearch_env.drift.plot import plot_drift
 from subsearch_env.search.devices import rank_devices
 
@@ -45,7 +46,7 @@ def run_demo(out: Path, *, particles: int = 100_000, episodes: int = 500, seed: 
     ranking = rank_devices()
     closeness = dict(zip(ranking.alternatives, ranking.closeness.tolist()))
     ranked = [{"device": name, "closeness": closeness[name]} for name in ranking.ranking]
-    (out / "devices.json").write_text(json.dumps(ranked, indent=2) + "\n")
+    write_text(out / "devices.json", json.dumps(ranked, indent=2) + "\n")
     print("   " + ", ".join(f"{r['device']} {r['closeness']:.3f}" for r in ranked[:3]))
 
     policies = list(HEURISTICS)

@@ -26,7 +26,6 @@ import hashlib
 import io
 import json
 import math
-import os
 import pickletools
 import zipfile
 import zlib
@@ -39,6 +38,7 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.spaces.utils import flatdim
 
+from subsearch_env.atomic import write_text
 from subsearch_env.config import ConfigError
 
 __all__ = [
@@ -464,9 +464,7 @@ def read_meta(path: Path) -> dict[str, Any]:
 
 
 def _write_json_atomic(path: Path, value: Any) -> None:
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(json.dumps(value, indent=1) + "\n")
-    os.replace(tmp, path)
+    write_text(path, json.dumps(value, indent=1) + "\n")
 
 
 def record_checkpoint(meta_path: Path, name: str, digest: str, keep: list[str]) -> None:

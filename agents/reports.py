@@ -19,6 +19,7 @@ from numpy.typing import NDArray
 
 from baselines import CircularSearch, SearchSetup
 from baselines.analytic import LogisticFit
+from subsearch_env.atomic import atomic_path, write_text
 from subsearch_env.config import Config, ConfigError, to_mapping
 from subsearch_env.search.stone import StoneBound
 
@@ -228,8 +229,8 @@ def write_evaluation(report: dict[str, Any], out: str | Path) -> list[Path]:
     """Write :data:`OUTPUT_FILES` of a results.json report into ``out``; returns their paths."""
     out = prepare_output_dir(out)
     results, summary, figure = (out / name for name in OUTPUT_FILES)
-    results.write_text(json.dumps(report, indent=2) + "\n")
-    summary.write_text(summary_markdown(report))
+    write_text(results, json.dumps(report, indent=2) + "\n")
+    write_text(summary, summary_markdown(report))
     plot_pt(report, figure)
     return [results, summary, figure]
 
@@ -238,8 +239,8 @@ def write_fleet_evaluation(report: dict[str, Any], out: str | Path) -> list[Path
     """Write :data:`FLEET_OUTPUT_FILES` of a team_results.json report into ``out``."""
     out = prepare_output_dir(out)
     results, summary = (out / name for name in FLEET_OUTPUT_FILES)
-    results.write_text(json.dumps(report, indent=2) + "\n")
-    summary.write_text(team_summary_markdown(report))
+    write_text(results, json.dumps(report, indent=2) + "\n")
+    write_text(summary, team_summary_markdown(report))
     return [results, summary]
 
 
@@ -324,7 +325,8 @@ def plot_pt(report: dict[str, Any], path: Path) -> None:
     ax.grid(alpha=0.3)
     ax.legend(loc="lower right", fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=120)
     plt.close(fig)
 
 

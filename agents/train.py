@@ -57,6 +57,7 @@ from stable_baselines3.common.vec_env import VecEnv
 
 import subsearch_env
 from baselines.base import search_setup
+from subsearch_env.atomic import write_text
 from subsearch_env.config import ConfigError, from_mapping, to_mapping
 from subsearch_env.envs import MultiSearchVecEnvSB3, SubSearchVecEnvSB3
 
@@ -260,7 +261,10 @@ def _check_resumable(saved: TrainConfig, config: TrainConfig, out_dir: Path) -> 
 
 def _write_meta(out_dir: Path, segment: dict[str, Any], index: int | None = None) -> int:
     """Record a training segment in ``meta.json`` (created with the versions on the first):
-    appended, or replacing segment ``index``; returns its index."""
+    appended, or replacing segment ``index``; returns its index.
+
+    A segment still ``running`` when a new one is appended was killed outright (``kill -9``,
+    power loss): it is marked ``interrupted``, its steps kept ending where the new one starts."""
     path = out_dir / "meta.json"
     if path.is_file():
         meta = read_meta(path)
@@ -278,11 +282,15 @@ def _write_meta(out_dir: Path, segment: dict[str, Any], index: int | None = None
             "segments": [],
         }
     if index is None:
+        for killed in meta["segments"]:
+            if isinstance(killed, dict) and killed.get("status") == "running":
+                killed["status"] = "interrupted"
+                killed.setdefault("to_steps", segment["from_steps"])
         meta["segments"].append(segment)
         index = len(meta["segments"]) - 1
     else:
         meta["segments"][index] = segment
-    path.write_text(json.dumps(meta, indent=1) + "\n")
+    write_text(path, json.dumps(meta, indent=1) + "\n")
     return index
 
 
@@ -337,7 +345,7 @@ def _open_run(config: TrainConfig, out_dir: Path, resume: bool) -> tuple[Path, b
             f"{out_dir}: already holds a training run; resume it or choose another directory"
         )
     out_dir.mkdir(parents=True, exist_ok=True)
-    (out_dir / "config.yaml").write_text(yaml.safe_dump(to_mapping(config), sort_keys=False))
+    write_text(out_dir / "config.yaml", yaml.safe_dump(to_mapping(config), sort_keys=False))
     return (checkpoint, blob) if resume else None
 
 

@@ -26,6 +26,7 @@ from typing import Any
 
 import numpy as np
 
+from .atomic import atomic_path
 from .config import Config, ConfigError
 from .drift import DriftResult, simulate_drift
 from .scenario import Scenario
@@ -459,7 +460,8 @@ class SensitivityResult:
         )
         fig.tight_layout()
         path = Path(path)
-        fig.savefig(path)
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp)
         plt.close(fig)
         return path
 

@@ -17,6 +17,7 @@ import re
 import sys
 from pathlib import Path
 
+from .atomic import write_text
 from .config import ConfigError
 from .ocean import load_scenario
 from .sensitivity import PARAMETERS, parse_range, sensitivity
@@ -63,7 +64,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"subsearch sensitivity: error: {exc}", file=sys.stderr)
         return 2
     json_path = args.out / "sensitivity.json"
-    json_path.write_text(result.to_json() + "\n")
+    write_text(json_path, result.to_json() + "\n")
     png_path = result.plot(args.out / "sensitivity.png")
     print(
         f"{scenario.name}: {result.parameter.name} = {result.parameter.field}, "

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..atomic import atomic_path, write_text
 from ..config import ConfigError
 from ..ocean import Ocean, build_ocean
 from ..scenario import Scenario
@@ -69,20 +70,21 @@ class DriftResult:
         }
 
     def save(self, directory: str | Path) -> None:
-        """Write ``cloud.npz`` and ``summary.json`` into ``directory``."""
+        """Write ``cloud.npz`` and ``summary.json`` into ``directory``, each whole or not at all."""
         directory = Path(directory)
         directory.mkdir(parents=True, exist_ok=True)
-        np.savez_compressed(
-            directory / "cloud.npz",
-            release_m=self.release_m,
-            final_m=self.final_m,
-            status=self.status,
-            status_names=np.array(self.status_names),
-            time_to_rest_s=self.time_to_rest_s,
-            trajectories_m=self.trajectories_m,
-            seed=self.seed,
-        )
-        (directory / "summary.json").write_text(json.dumps(self.summary(), indent=2) + "\n")
+        with atomic_path(directory / "cloud.npz") as tmp:
+            np.savez_compressed(
+                tmp,
+                release_m=self.release_m,
+                final_m=self.final_m,
+                status=self.status,
+                status_names=np.array(self.status_names),
+                time_to_rest_s=self.time_to_rest_s,
+                trajectories_m=self.trajectories_m,
+                seed=self.seed,
+            )
+        write_text(directory / "summary.json", json.dumps(self.summary(), indent=2) + "\n")
 
 
 def drift_params(scenario: Scenario, ocean: Ocean | None = None) -> DriftParams:

@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..atomic import atomic_path
 from ..ocean import build_ocean
 from .montecarlo import DriftResult
 
@@ -72,6 +73,7 @@ def plot_drift(result: DriftResult, path: str | Path, *, max_points: int = 20000
     legend.legend_handles[0].set_sizes([16])
     fig.tight_layout()
     path = Path(path)
-    fig.savefig(path)
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp)
     plt.close(fig)
     return path
