@@ -24,6 +24,7 @@ from ..search.belief import grid_covering, histogram, resolve_kind
 from ..search.devices import DeviceSpec, get_device
 from .core import buffer_table, discrete_actions, reset_rows, run_batch, run_one
 from .generator import scenario_bank, scenario_variants
+from .inputs import check_actions
 from .scenes import Scene, build_params
 from .types import (
     Budget,
@@ -261,18 +262,14 @@ class SearchEngine:
         actions happen in the kernel, which refuses the step if any value is not finite.
         """
         shape = (self.n_episodes, self.n_agents)
-        actions = np.asarray(actions)
         if self.config.action_type == "discrete":
-            if actions.shape != shape or actions.dtype.kind not in "iu":
-                raise ValueError(f"action: must be integers in [0, 8] of shape {shape}")
+            actions = check_actions(actions, shape, discrete=True)
             if actions.min() < 0 or actions.max() > 8:
                 raise ValueError(
                     f"action: must be in [0, 8] (8 headings, then hold), got {actions}"
                 )
             return np.take(self.discrete_table, actions, axis=0, out=self.state.commands)
-        if actions.shape != (*shape, 2):
-            raise ValueError(f"action: must have shape {(*shape, 2)}, got {actions.shape}")
-        self.state.commands[...] = actions
+        self.state.commands[...] = check_actions(actions, (*shape, 2), discrete=False)
         return self.state.commands
 
     def advance(self, actions: np.ndarray) -> None:

@@ -23,6 +23,7 @@ from ..config import ConfigError, from_mapping
 from ..drift.interaction import ConvoyConfig, joint_resting_cloud
 from ..scenario import Scenario
 from .engine import SearchEngine
+from .inputs import as_seed
 from .render import Rendered
 from .search_env import make_config
 from .types import XY_M, Agent, Clock, EnvConfig
@@ -209,7 +210,7 @@ class MultiSearchEnv(Rendered, ParallelEnv):
         self, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[dict[str, np.ndarray], dict[str, dict[str, Any]]]:
         if seed is not None:
-            self._np_random, _ = seeding.np_random(seed)
+            self._np_random, _ = seeding.np_random(as_seed(seed))
         obs = self.engine.reset(self._all, self.np_random)[0]
         self.agents = self.possible_agents.copy()
         self._next_leave_s = min(self._leaves_at_s)  # the first device to be spent leaves then

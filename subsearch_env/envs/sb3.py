@@ -25,6 +25,7 @@ from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvStepRetu
 from ..drift.interaction import ConvoyConfig
 from ..scenario import Scenario
 from .engine import SearchEngine
+from .inputs import as_seed, check_actions
 from .multi_env import DEFAULT_FLEET, env_config, make_engine
 from .search_env import make_config
 
@@ -46,24 +47,36 @@ class EngineVecEnv(VecEnv):
         )
         self.seed(seed)
         self._actions: np.ndarray | None = None
+        self._discrete = self.config.action_type == "discrete"
+        # SB3's batch of actions: one per slot
+        self._actions_shape = (self.num_envs, *engine.single_action_space.shape)
+        self._started = False
 
     def _reset_rows(self, mask: np.ndarray) -> np.ndarray:
         return self.engine.reset(mask, self._rngs).reshape(self.num_envs, -1)
 
     def reset(self) -> np.ndarray:
+        self._started = True
         return self._reset_rows(np.ones(self.n_episodes, dtype=bool))
 
     def seed(self, seed: int | None = None) -> list[int | None]:
-        base = 0 if seed is None else seed
+        """Seed episode e with ``seed + e`` from the next reset; None draws a seed from numpy's
+        global generator, as SB3's own VecEnvs do (so ``set_random_seed`` fixes it)."""
+        base = as_seed(seed)
+        if base is None:
+            # numpy's global generator, which SB3's set_random_seed seeds
+            base = int(np.random.randint(0, np.iinfo(np.uint32).max, dtype=np.uint32))  # noqa: NPY002
         self._rngs = [np.random.default_rng(base + e) for e in range(self.n_episodes)]
         return [base + e for e in range(self.n_episodes)]
 
     def step_async(self, actions: np.ndarray) -> None:
-        self._actions = actions
+        if not self._started:
+            raise RuntimeError("step() called before reset(): call reset() first")
+        self._actions = check_actions(actions, self._actions_shape, self._discrete)
 
     def step_wait(self) -> VecEnvStepReturn:
         engine, agents = self.engine, self.n_agents
-        actions = np.asarray(self._actions)
+        actions = self._actions
         engine.advance(actions.reshape((self.n_episodes, agents) + actions.shape[1:]))
         # the step's outputs are read from the engine's buffers, copied once each
         s = engine.state

@@ -11,6 +11,7 @@ import numpy as np
 from ..config import from_mapping
 from ..scenario import Scenario
 from .engine import SearchEngine
+from .inputs import as_seed, check_actions
 from .render import Rendered
 from .types import XY_M, EnvConfig
 
@@ -37,8 +38,9 @@ class SubSearchEnv(Rendered, gym.Env):
     Continuous (default): ``Box(-1, 1, (2,))``, the commanded velocity as fractions of the
     device's cruise speed, (north, east). Its direction is the wanted heading (reached within
     the turn-rate limit), its norm (clipped to 1) the speed. Finite values outside [-1, 1] are
-    clipped; non-finite values raise ``ValueError``. Discrete (``action_type="discrete"``):
-    ``Discrete(9)``, headings N, NE, E, SE, S, SW, W, NW at cruise speed, then 8 = hold.
+    clipped; non-finite values, and any but ints and floats (bools, complex numbers, dates,
+    strings), raise ``ValueError``. Discrete (``action_type="discrete"``): ``Discrete(9)``,
+    integers only, headings N, NE, E, SE, S, SW, W, NW at cruise speed, then 8 = hold.
 
     ## Observation Space
     ``Box`` of D = 7 + C^2 + w^2 float32 values (C = ``observation.coarse_cells``, default 12;
@@ -85,7 +87,8 @@ class SubSearchEnv(Rendered, gym.Env):
     :class:`EnvConfig`: ``decision_interval_s``,
     ``sub_steps``, ``action_type``, ``belief``, ``observation``, ``reward``,
     ``cloud_particles``, ``cloud_seed``, ``life_support_h``. ``render_mode``: ``rgb_array`` or
-    ``human``; ``render_target=True`` draws the true position.
+    ``human`` (headless, it warns once and shows nothing); ``render_target=True`` draws the
+    true position.
 
     ## Version History
     * v0: initial release.
@@ -105,12 +108,13 @@ class SubSearchEnv(Rendered, gym.Env):
         self.engine = SearchEngine(scenario, self.config, n_episodes=1)
         self.observation_space = self.engine.single_observation_space
         self.action_space = self.engine.single_action_space
+        self._discrete = self.config.action_type == "discrete"
         self._track: list[tuple[float, float]] = []
 
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[np.ndarray, dict[str, Any]]:
-        super().reset(seed=seed)
+        super().reset(seed=as_seed(seed))
         obs = self.engine.reset(np.ones(1, dtype=bool), self.np_random)
         self._track = [(0.0, 0.0)]
         return obs[0, 0], self._info()
@@ -120,7 +124,7 @@ class SubSearchEnv(Rendered, gym.Env):
             raise RuntimeError(
                 "step() called before reset() or after the episode ended: call reset() first"
             )
-        action = np.asarray(action)
+        action = check_actions(action, self.action_space.shape, self._discrete)
         engine = self.engine
         engine.advance(action.reshape((1, 1) + action.shape))  # the engine's (E, A[, 2]) layout
         s = engine.state

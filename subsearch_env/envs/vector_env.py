@@ -16,15 +16,15 @@ from gymnasium.vector.utils import batch_space
 
 from ..scenario import Scenario
 from .engine import SearchEngine
+from .inputs import as_seed, check_actions
 from .search_env import make_config
 
 __all__ = ["SubSearchVectorEnv"]
 
 
-def _one_device(actions: Any) -> np.ndarray:
+def _one_device(actions: np.ndarray) -> np.ndarray:
     """(N, 2) or (N,) actions in the engine's (E, A = 1, ...) layout."""
-    actions = np.asarray(actions)
-    return actions.reshape((actions.shape[0], 1) + actions.shape[1:]) if actions.ndim else actions
+    return actions.reshape((actions.shape[0], 1) + actions.shape[1:])
 
 
 class SubSearchVectorEnv(VectorEnv):
@@ -54,10 +54,11 @@ class SubSearchVectorEnv(VectorEnv):
     ) -> tuple[np.ndarray, dict[str, Any]]:
         if seed is None:
             seeds: list[int | None] = [None] * self.num_envs
-        elif isinstance(seed, int):
-            seeds = [seed + i for i in range(self.num_envs)]
+        elif isinstance(seed, (list, tuple)) or (isinstance(seed, np.ndarray) and seed.ndim == 1):
+            seeds = [as_seed(s, f"seed[{i}]") for i, s in enumerate(seed)]
         else:
-            seeds = list(seed)
+            first = as_seed(seed)  # refuses all but an integer
+            seeds = [first + i for i in range(self.num_envs)]
         if len(seeds) != self.num_envs:
             raise ValueError(f"seed: needs {self.num_envs} values, got {len(seeds)}")
         self._rngs = [np.random.default_rng(s) for s in seeds]
@@ -75,8 +76,10 @@ class SubSearchVectorEnv(VectorEnv):
         if not self._rngs:
             raise RuntimeError("step() called before reset(): call reset() first")
         restart = self._needs_reset.copy()
-        if self.config.action_type == "discrete":
-            actions = np.where(restart, 8, np.asarray(actions))
+        discrete = self.config.action_type == "discrete"
+        actions = check_actions(actions, self.action_space.shape, discrete)
+        if discrete:
+            actions = np.where(restart, 8, actions)
         engine = self.engine
         engine.advance(_one_device(actions))
         s = engine.state

@@ -15,7 +15,14 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["Frame", "Viewer", "save_animation"]
+from ..atomic import atomic_path
+
+__all__ = ["Frame", "NoDisplayError", "Viewer", "save_animation"]
+
+
+class NoDisplayError(RuntimeError):
+    """``Viewer.show`` found no display or no interactive matplotlib backend."""
+
 
 _NO_DISPLAY = (
     "render_mode='human' needs a display and an interactive matplotlib backend; "
@@ -348,7 +355,8 @@ class Viewer:
         return self._offscreen.render()
 
     def show(self, frame: Frame) -> None:
-        """Draw ``frame`` in an interactive window; RuntimeError when there is no display."""
+        """Draw ``frame`` in an interactive window; :class:`NoDisplayError` when there is no
+        display."""
         import matplotlib.pyplot as plt
 
         if self._window is None or not plt.fignum_exists(self._window.figure.number):
@@ -363,12 +371,14 @@ class Viewer:
         try:
             figure = plt.figure(figsize=self._figsize_in(), dpi=self.dpi)
         except (ImportError, RuntimeError) as exc:  # a GUI backend was asked for, no display
-            raise RuntimeError(_NO_DISPLAY) from exc
+            raise NoDisplayError(_NO_DISPLAY) from exc
         # Non-interactive canvases (Agg, pdf, inline) need no GUI framework.
         if figure.canvas.required_interactive_framework is None:
             backend = plt.get_backend()
             plt.close(figure)
-            raise RuntimeError(f"{_NO_DISPLAY} (matplotlib backend {backend!r} is non-interactive)")
+            raise NoDisplayError(
+                f"{_NO_DISPLAY} (matplotlib backend {backend!r} is non-interactive)"
+            )
         plt.ion()
         figure.canvas.manager.set_window_title("subsearch")
         return figure
@@ -415,10 +425,12 @@ def save_animation(frames: Sequence[np.ndarray], path: str | Path, fps: int = 10
     if as_dir:
         path.mkdir(parents=True, exist_ok=True)
         for i, picture in enumerate(pictures):
-            picture.save(path / f"frame_{i:05d}.png")
+            with atomic_path(path / f"frame_{i:05d}.png") as tmp:
+                picture.save(tmp)
         return path
     path.parent.mkdir(parents=True, exist_ok=True)
-    pictures[0].save(
-        path, save_all=True, append_images=pictures[1:], duration=round(1000 / fps), loop=0
-    )
+    with atomic_path(path) as tmp:
+        pictures[0].save(
+            tmp, save_all=True, append_images=pictures[1:], duration=round(1000 / fps), loop=0
+        )
     return path
