@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..atomic import atomic_path, write_text
 from ..config import ConfigError
 from ..ocean import Ocean, build_ocean
 from ..resources import check_bytes
@@ -84,21 +85,22 @@ class DriftResult:
         }
 
     def save(self, directory: str | Path) -> None:
-        """Write ``cloud.npz`` and ``summary.json`` into ``directory``."""
+        """Write ``cloud.npz`` and ``summary.json`` into ``directory``, each whole or not at all."""
         directory = Path(directory)
         directory.mkdir(parents=True, exist_ok=True)
-        np.savez_compressed(
-            directory / "cloud.npz",
-            release_m=self.release_m,
-            final_m=self.final_m,
-            status=self.status,
-            status_names=np.array(self.status_names),
-            time_to_rest_s=self.time_to_rest_s,
-            trajectories_m=self.trajectories_m,
-            seed=self.seed,
-        )
+        with atomic_path(directory / "cloud.npz") as tmp:
+            np.savez_compressed(
+                tmp,
+                release_m=self.release_m,
+                final_m=self.final_m,
+                status=self.status,
+                status_names=np.array(self.status_names),
+                time_to_rest_s=self.time_to_rest_s,
+                trajectories_m=self.trajectories_m,
+                seed=self.seed,
+            )
         summary = json.dumps(_finite_or_none(self.summary()), indent=2, allow_nan=False)
-        (directory / "summary.json").write_text(summary + "\n")
+        write_text(directory / "summary.json", summary + "\n")
 
 
 def drift_params(scenario: Scenario, ocean: Ocean | None = None) -> DriftParams:
