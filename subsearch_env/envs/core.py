@@ -23,6 +23,7 @@ two arguments, not thirty. The table's rows and the views follow from the declar
 from __future__ import annotations
 
 import math
+import types
 
 import numba
 import numpy as np
@@ -187,174 +188,179 @@ def _look(
         changed[2], changed[3] = min(changed[2], lj0), max(changed[3], lj1)
 
 
-@numba.njit(cache=True)
-def _step_episode(
-    e: int, s: EnvState, q: EnvParams, p: KernelParams, scratch: np.ndarray,
-    changed: np.ndarray, run: np.ndarray, run_state: np.ndarray,
-) -> None:  # fmt: skip
-    """One decision interval of episode ``e``, in place. Workspaces: ``scratch`` (CHUNK,),
-    ``changed`` (4,) the cells i0, i1, j0, j1 whose mass changed, ``run`` (A, 5) each device's
-    straight run not yet looked along (x0, y0, x1, y1, heading), ``run_state`` (A,)."""
-    commands, device, on_station, clock = s.commands, s.device, s.on_station, s.clock
-    targets, found, found_at_s, key, steps = s.targets, s.found, s.found_at_s, s.key, s.steps
-    done, particle_weights, mass = s.done, s.particle_weights, s.mass
-    raster, coarse, obs = s.raster, s.coarse, s.obs
-    reward, reward_parts, terminated, truncated = (
-        s.reward, s.reward_parts, s.terminated, s.truncated
-    )  # fmt: skip
-    n_agents = device.shape[1]
-    n_x, n_y = raster.shape[1], raster.shape[2]
-    leg_s = p.interval_s / p.sub_steps
-    terminated[e] = False
-    truncated[e] = False
-    if done[e]:
-        reward[e] = 0.0  # stepped after its end: the callers refuse this
-        return
-    sc = s.scene[e]
-    agent, grid, horizon_s = q.agent[sc], q.grid[sc], q.budget[sc, Budget.HORIZON_S]
-    scene_points, scene_index = q.points[sc], q.index_start[sc]
-    changed[0], changed[1], changed[2], changed[3] = n_x, -1, n_y, -1
-    run_state[:] = _NO_RUN
-    elapsed0, pos0, mass0 = clock[e, Clock.ELAPSED_S], clock[e, Clock.POS], mass[e]
-    cost_usd = 0.0
-    for leg in range(p.sub_steps):
-        dt = min(leg_s, horizon_s - clock[e, Clock.ELAPSED_S])
-        now = clock[e, Clock.ELAPSED_S]
-        for a in range(n_agents):
-            if now >= agent[a, Agent.LEAVES_AT_S]:
-                continue  # spent: back aboard, no longer paid for
-            cost_usd += agent[a, Agent.HOURLY_COST_USD] * dt / 3600.0
-            if now < agent[a, Agent.READY_AT_S]:
-                continue  # still launching and descending
-            an = min(max(commands[e, a, 0], -1.0), 1.0)
-            ae = min(max(commands[e, a, 1], -1.0), 1.0)
-            x0, y0, x1, y1, heading = _leg(device, e, a, an, ae, agent, dt)
-            first = not on_station[e, a]
-            on_station[e, a] = True
-            sensor = _sensor(agent, a)
-            if not p.particles:
-                _look(e, x0, y0, x1, y1, first, sensor, clock, particle_weights, mass,
-                      scene_points, scene_index, raster, grid, p, scratch, changed)  # fmt: skip
-            elif run_state[a] != _NO_RUN and heading == run[a, 4]:
-                run[a, 2], run[a, 3] = x1, y1  # the straight run goes on
-            else:
-                # A straight run's particles are looked at once, when it ends: cutting a
-                # path into legs changes no look (``sensors``), and the targets are tested
-                # leg by leg below, so nothing reads the belief in between.
-                if run_state[a] != _NO_RUN:
-                    _look(e, run[a, 0], run[a, 1], run[a, 2], run[a, 3],
-                          run_state[a] == _FIRST_RUN, sensor, clock, particle_weights, mass,
-                          scene_points, scene_index, raster, grid, p, scratch,
-                          changed)  # fmt: skip
-                run[a, 0], run[a, 1], run[a, 2], run[a, 3], run[a, 4] = x0, y0, x1, y1, heading
-                run_state[a] = _FIRST_RUN if first else _RUN
-            swath_m = agent[a, Agent.SWATH_WIDTH_M]
-            half = 0.5 * swath_m
-            length = device[e, a, Device.SPEED_MPS] * dt  # its speed times its time: the chord
-            clock[e, Clock.SWEPT_M2] += length * swath_m + (
-                math.pi * half * half if first else 0.0
-            )
-            dx, dy = x1 - x0, y1 - y0
-            for k in range(targets.shape[1]):
-                if found[e, k]:
-                    continue
-                pod = point_pod(
-                    targets[e, k, 0], targets[e, k, 1], x0, y0, dx, dy, dx * dx + dy * dy,
-                    sensor, first,
-                )  # fmt: skip
-                counter = ((steps[e] * p.sub_steps + leg) * n_agents + a) * 64 + k
-                if _uniform(key[e], counter) < min(pod, MAX_POD):
-                    found[e, k] = True
-                    found_at_s[e, k] = now + dt
-        clock[e, Clock.ELAPSED_S] = now + dt
-        all_found = True
-        for k in range(targets.shape[1]):
-            all_found = all_found and found[e, k]
-        if all_found:
-            terminated[e] = True
-            break
-        spent = True
-        for a in range(n_agents):
-            spent = spent and clock[e, Clock.ELAPSED_S] >= agent[a, Agent.LEAVES_AT_S]
-        if clock[e, Clock.ELAPSED_S] >= horizon_s or spent:
-            truncated[e] = True
-            break
-    for a in range(n_agents):
-        if run_state[a] != _NO_RUN:
-            _look(e, run[a, 0], run[a, 1], run[a, 2], run[a, 3], run_state[a] == _FIRST_RUN,
-                  _sensor(agent, a), clock, particle_weights, mass, scene_points,
-                  scene_index, raster, grid, p, scratch, changed)  # fmt: skip
-    done[e] = terminated[e] or truncated[e]
-    steps[e] += 1
-    hours = (clock[e, Clock.ELAPSED_S] - elapsed0 + clock[e, Clock.UNBILLED_S]) / 3600.0
-    if clock[e, Clock.UNBILLED_S] > 0.0:  # the time before the first device is on station
-        cost_usd += q.budget[sc, Budget.INITIAL_COST_USD]
-        clock[e, Clock.UNBILLED_S] = 0.0
-    clock[e, Clock.COST_USD] += cost_usd
-    shaping = 0.0
-    if p.shaping_scale > 0.0:
-        after = 0.0 if terminated[e] else p.shaping_scale * clock[e, Clock.POS]
-        shaping = p.shaping_gamma * after - p.shaping_scale * pos0
-    reward_parts[e, RewardPart.TIME] = -hours
-    reward_parts[e, RewardPart.COST] = -p.cost_weight_per_kusd * cost_usd / 1000.0
-    reward_parts[e, RewardPart.SHAPING] = shaping
-    reward[e] = reward_parts[e, RewardPart.TIME] + reward_parts[e, RewardPart.COST] + shaping
-    rescaled = mass[e] > mass0  # the belief was rescaled to sum 1: every cell changed
-    if rescaled:
-        changed[0], changed[1], changed[2], changed[3] = 0, n_x - 1, 0, n_y - 1
-    i0, i1 = max(changed[0], 0), min(changed[1], n_x - 1)
-    j0, j1 = max(changed[2], 0), min(changed[3], n_y - 1)
-    belief_changed = i0 <= i1 and j0 <= j1
-    if belief_changed:
-        if p.particles and rescaled:  # else the updates kept the raster up to date
-            _raster_particles(
-                particle_weights, scene_index, p.index_split, raster, e, i0, i1, j0, j1
-            )
-        fill_coarse(raster, q.block_x, q.block_y, e, i0, i1, j0, j1, coarse)
-    _observe_episode(e, device, clock, raster, coarse, agent, grid, horizon_s, p, obs,
-                     belief_changed)  # fmt: skip
-
-
-@numba.njit(cache=True, inline="always")
-def _finite(commands: np.ndarray) -> bool:
-    for value in commands.ravel():
-        if not math.isfinite(value):
-            return False
-    return True
-
-
-@numba.njit(cache=True, inline="always")
-def _workspaces(s: EnvState) -> tuple:
-    """:func:`_step_episode`'s workspaces, a row per episode: made once a call."""
-    n_episodes, n_agents = s.device.shape[0], s.device.shape[1]
-    return (
-        np.empty((n_episodes, CHUNK), dtype=np.int64), np.empty((n_episodes, 4), dtype=np.int64),
-        np.empty((n_episodes, n_agents, 5)), np.empty((n_episodes, n_agents), dtype=np.int8),
-    )  # fmt: skip
-
-
 @numba.njit(cache=True, parallel=True)
 def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
-    """One decision interval of every episode, in place, the episodes in parallel threads;
-    False (nothing done) if a command is not finite. Finite commands are clipped to [-1, 1]."""
-    if not _finite(s.commands):
-        return False
-    scratch, changed, run, run_state = _workspaces(s)
-    for e in numba.prange(s.device.shape[0]):
-        k = np.int64(e)  # prange counts in uint64: one compiled episode step for both loops
-        _step_episode(k, s, q, p, scratch[k], changed[k], run[k], run_state[k])
+    """One decision interval of every episode, in place; False (nothing done) if a command is
+    not finite. Finite commands are clipped to [-1, 1]."""
+    # Each field is taken out of its tuple, one assignment each, before the parallel loop:
+    # numba's parfors lose the writes to an array reached through a tuple's attribute inside
+    # ``prange``, or unpacked from a tuple of such attributes (numba 0.6x).
+    commands = s.commands
+    device = s.device
+    on_station = s.on_station
+    clock = s.clock
+    targets = s.targets
+    found = s.found
+    found_at_s = s.found_at_s
+    key = s.key
+    steps = s.steps
+    done = s.done
+    scene = s.scene
+    particle_weights = s.particle_weights
+    mass = s.mass
+    raster = s.raster
+    coarse = s.coarse
+    obs = s.obs
+    reward = s.reward
+    reward_parts = s.reward_parts
+    terminated = s.terminated
+    truncated = s.truncated
+    grids = q.grid
+    budgets = q.budget
+    agents = q.agent
+    points = q.points
+    index_start = q.index_start
+    block_x = q.block_x
+    block_y = q.block_y
+    n_episodes, n_agents = device.shape[0], device.shape[1]
+    for e in range(n_episodes):
+        for a in range(n_agents):
+            if not (math.isfinite(commands[e, a, 0]) and math.isfinite(commands[e, a, 1])):
+                return False
+    n_x, n_y = raster.shape[1], raster.shape[2]
+    leg_s = p.interval_s / p.sub_steps
+    # workspaces, a row per episode: made once a call, not once an episode
+    scratches = np.empty((n_episodes, CHUNK), dtype=np.int64)
+    changes = np.empty((n_episodes, 4), dtype=np.int64)  # cells i0, i1, j0, j1 whose mass changed
+    # each device's straight run not yet looked along: x0, y0, x1, y1, heading
+    runs = np.empty((n_episodes, n_agents, 5))
+    run_states = np.empty((n_episodes, n_agents), dtype=np.int8)
+    for episode in numba.prange(n_episodes):
+        # prange counts in uint64, range (the serial twin) in int64: one type for both, so
+        # that the functions called with it compile once
+        e = np.int64(episode)
+        terminated[e] = False
+        truncated[e] = False
+        if done[e]:
+            reward[e] = 0.0  # stepped after its end: the callers refuse this
+            continue
+        sc = scene[e]
+        agent, grid, horizon_s = agents[sc], grids[sc], budgets[sc, Budget.HORIZON_S]
+        scene_points, scene_index = points[sc], index_start[sc]
+        scratch, changed, run, run_state = scratches[e], changes[e], runs[e], run_states[e]
+        changed[0], changed[1], changed[2], changed[3] = n_x, -1, n_y, -1
+        run_state[:] = _NO_RUN
+        elapsed0, pos0, mass0 = clock[e, Clock.ELAPSED_S], clock[e, Clock.POS], mass[e]
+        cost_usd = 0.0
+        for leg in range(p.sub_steps):
+            dt = min(leg_s, horizon_s - clock[e, Clock.ELAPSED_S])
+            now = clock[e, Clock.ELAPSED_S]
+            for a in range(n_agents):
+                if now >= agent[a, Agent.LEAVES_AT_S]:
+                    continue  # spent: back aboard, no longer paid for
+                cost_usd += agent[a, Agent.HOURLY_COST_USD] * dt / 3600.0
+                if now < agent[a, Agent.READY_AT_S]:
+                    continue  # still launching and descending
+                an = min(max(commands[e, a, 0], -1.0), 1.0)
+                ae = min(max(commands[e, a, 1], -1.0), 1.0)
+                x0, y0, x1, y1, heading = _leg(device, e, a, an, ae, agent, dt)
+                first = not on_station[e, a]
+                on_station[e, a] = True
+                sensor = _sensor(agent, a)
+                if not p.particles:
+                    _look(e, x0, y0, x1, y1, first, sensor, clock, particle_weights, mass,
+                          scene_points, scene_index, raster, grid, p, scratch, changed)  # fmt: skip
+                elif run_state[a] != _NO_RUN and heading == run[a, 4]:
+                    run[a, 2], run[a, 3] = x1, y1  # the straight run goes on
+                else:
+                    # A straight run's particles are looked at once, when it ends: cutting a
+                    # path into legs changes no look (``sensors``), and the targets are tested
+                    # leg by leg below, so nothing reads the belief in between.
+                    if run_state[a] != _NO_RUN:
+                        _look(e, run[a, 0], run[a, 1], run[a, 2], run[a, 3],
+                              run_state[a] == _FIRST_RUN, sensor, clock, particle_weights, mass,
+                              scene_points, scene_index, raster, grid, p, scratch,
+                              changed)  # fmt: skip
+                    run[a, 0], run[a, 1], run[a, 2], run[a, 3], run[a, 4] = x0, y0, x1, y1, heading
+                    run_state[a] = _FIRST_RUN if first else _RUN
+                swath_m = agent[a, Agent.SWATH_WIDTH_M]
+                half = 0.5 * swath_m
+                length = device[e, a, Device.SPEED_MPS] * dt  # its speed times its time: the chord
+                clock[e, Clock.SWEPT_M2] += length * swath_m + (
+                    math.pi * half * half if first else 0.0
+                )
+                dx, dy = x1 - x0, y1 - y0
+                for k in range(targets.shape[1]):
+                    if found[e, k]:
+                        continue
+                    pod = point_pod(
+                        targets[e, k, 0], targets[e, k, 1], x0, y0, dx, dy, dx * dx + dy * dy,
+                        sensor, first,
+                    )  # fmt: skip
+                    counter = ((steps[e] * p.sub_steps + leg) * n_agents + a) * 64 + k
+                    if _uniform(key[e], counter) < min(pod, MAX_POD):
+                        found[e, k] = True
+                        found_at_s[e, k] = now + dt
+            clock[e, Clock.ELAPSED_S] = now + dt
+            all_found = True
+            for k in range(targets.shape[1]):
+                all_found = all_found and found[e, k]
+            if all_found:
+                terminated[e] = True
+                break
+            spent = True
+            for a in range(n_agents):
+                spent = spent and clock[e, Clock.ELAPSED_S] >= agent[a, Agent.LEAVES_AT_S]
+            if clock[e, Clock.ELAPSED_S] >= horizon_s or spent:
+                truncated[e] = True
+                break
+        for a in range(n_agents):
+            if run_state[a] != _NO_RUN:
+                _look(e, run[a, 0], run[a, 1], run[a, 2], run[a, 3], run_state[a] == _FIRST_RUN,
+                      _sensor(agent, a), clock, particle_weights, mass, scene_points,
+                      scene_index, raster, grid, p, scratch, changed)  # fmt: skip
+        done[e] = terminated[e] or truncated[e]
+        steps[e] += 1
+        hours = (clock[e, Clock.ELAPSED_S] - elapsed0 + clock[e, Clock.UNBILLED_S]) / 3600.0
+        if clock[e, Clock.UNBILLED_S] > 0.0:  # the time before the first device is on station
+            cost_usd += budgets[sc, Budget.INITIAL_COST_USD]
+            clock[e, Clock.UNBILLED_S] = 0.0
+        clock[e, Clock.COST_USD] += cost_usd
+        shaping = 0.0
+        if p.shaping_scale > 0.0:
+            after = 0.0 if terminated[e] else p.shaping_scale * clock[e, Clock.POS]
+            shaping = p.shaping_gamma * after - p.shaping_scale * pos0
+        reward_parts[e, RewardPart.TIME] = -hours
+        reward_parts[e, RewardPart.COST] = -p.cost_weight_per_kusd * cost_usd / 1000.0
+        reward_parts[e, RewardPart.SHAPING] = shaping
+        reward[e] = reward_parts[e, RewardPart.TIME] + reward_parts[e, RewardPart.COST] + shaping
+        rescaled = mass[e] > mass0  # the belief was rescaled to sum 1: every cell changed
+        if rescaled:
+            changed[0], changed[1], changed[2], changed[3] = 0, n_x - 1, 0, n_y - 1
+        i0, i1 = max(changed[0], 0), min(changed[1], n_x - 1)
+        j0, j1 = max(changed[2], 0), min(changed[3], n_y - 1)
+        belief_changed = i0 <= i1 and j0 <= j1
+        if belief_changed:
+            if p.particles and rescaled:  # else the updates kept the raster up to date
+                _raster_particles(
+                    particle_weights, scene_index, p.index_split, raster, e, i0, i1, j0, j1
+                )
+            fill_coarse(raster, block_x, block_y, e, i0, i1, j0, j1, coarse)
+        _observe_episode(e, device, clock, raster, coarse, agent, grid, horizon_s, p, obs,
+                         belief_changed)  # fmt: skip
     return True
 
 
-@numba.njit(cache=True)
-def step_one(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
-    """:func:`step_batch` without threads: a single env pays more for them than it gains."""
-    if not _finite(s.commands):
-        return False
-    scratch, changed, run, run_state = _workspaces(s)
-    for e in range(s.device.shape[0]):
-        _step_episode(e, s, q, p, scratch[e], changed[e], run[e], run_state[e])
-    return True
+def _serial_twin(kernel: numba.core.registry.CPUDispatcher, name: str):  # noqa: ANN202
+    """The same Python function compiled without threads, under its own name: numba names its
+    cache files by qualified name, and two dispatchers of one name would load each other's."""
+    func = types.FunctionType(kernel.py_func.__code__, kernel.py_func.__globals__, name)
+    func.__qualname__ = name
+    func.__doc__ = f"``{kernel.__name__}`` without threads: one episode pays more than it gains."
+    return numba.njit(cache=True)(func)
+
+
+step_one = _serial_twin(step_batch, "step_one")
 
 
 @numba.njit(cache=True)
