@@ -414,6 +414,10 @@ def scenario_path(name_or_path: str | Path) -> Path:
     return path
 
 
+# The top-level keys of a problem instance file: a scenario plus the env that searches it.
+INSTANCE_SECTIONS = frozenset({"scenario", "env"})
+
+
 def _merged(base: dict, changes: dict) -> dict:
     out = dict(base)
     for key, value in changes.items():
@@ -427,6 +431,11 @@ def _scenario_mapping(path: Path, seen: tuple[Path, ...] = ()) -> dict:
     if path in seen:
         raise ConfigError(f"{path}: base scenarios form a cycle")
     data = load_yaml(path) or {}
+    if isinstance(data, dict) and INSTANCE_SECTIONS & set(data) and "sea" not in data:
+        # a problem instance (``envs.instances``): its scenario section is the scenario
+        data = data.get("scenario")
+        if not isinstance(data, dict):
+            raise ConfigError(f"{path}: scenario: must be a mapping of scenario fields")
     if not isinstance(data, dict):
         raise ConfigError(f"{path}: must be a mapping of scenario fields")
     sea = data.get("sea")
