@@ -89,9 +89,8 @@ def read_instance(path: str | Path) -> Instance:
     if isinstance(data, dict) and INSTANCE_SECTIONS & set(data):
         unknown = sorted(str(k) for k in set(data) - INSTANCE_SECTIONS)
         if unknown:
-            raise ConfigError(
-                f"{path}: {unknown[0]}: unknown key (allowed: {', '.join(sorted(INSTANCE_SECTIONS))})"
-            )
+            allowed = ", ".join(sorted(INSTANCE_SECTIONS))
+            raise ConfigError(f"{path}: {unknown[0]}: unknown key (allowed: {allowed})")
         env_data = data.get("env") or {}
     scenario = read_scenario(path)
     try:
