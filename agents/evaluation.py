@@ -65,6 +65,7 @@ from subsearch_env.config import Config, ConfigError, bounded, to_mapping
 from subsearch_env.envs import EnvConfig, SubSearchVectorEnv
 from subsearch_env.search.stone import StoneBound, stone_bound
 
+from .cloud_file import cloud_env, given_cloud
 from .policies import PPO_PREFIX, load_policy, load_team, short_name
 from .reports import (
     FLEET_OUTPUT_FILES,
@@ -122,6 +123,7 @@ class EvaluationConfig(Config):
     num_envs: int = bounded(128, ge=1, le=4096)  # episodes stepped together
     bootstrap_resamples: int = bounded(2000, ge=100)
     env: EnvConfig = field(default_factory=EnvConfig)
+    cloud: str | None = None  # a subsearch drift cloud.npz as the prior (.cloud_file)
 
     def validate(self) -> None:
         if not self.policies:
@@ -148,6 +150,7 @@ class EvaluationConfig(Config):
             ["--policy", ",".join(self.policies), "--scenario", self.scenario],
             ["--device", self.env.device, "--episodes", self.episodes, "--seed", self.seed],
             ["--num-envs", self.num_envs, "--bootstrap", self.bootstrap_resamples],
+            ["--cloud", self.cloud] if self.cloud is not None else [],
             env=self.env,
         )
 
@@ -229,9 +232,10 @@ def run_evaluation(
     started = time.perf_counter()
     if out is not None:
         prepare_output_dir(out)  # fail before the episodes, not after them
-    env = SubSearchVectorEnv(
-        min(config.num_envs, config.episodes), config.scenario, **to_mapping(config.env)
-    )
+    with given_cloud(config.scenario, config.cloud, config.env):
+        env = SubSearchVectorEnv(
+            min(config.num_envs, config.episodes), config.scenario, **to_mapping(config.env)
+        )
     setup = search_setup(env)
     circular = CircularSearch(setup)
     # every policy is loaded (and a bad model refused) before any episode runs
@@ -270,14 +274,18 @@ def evaluate(
     num_envs: int = 128,
     bootstrap_resamples: int = 2000,
     progress: bool = True,
+    cloud: str | Path | None = None,
     **env_config: Any,
 ) -> EvaluationResult:
     """The Python face of ``subsearch evaluate``: policies as "a,b" or a list of names.
 
     ``env_config`` holds :class:`~subsearch_env.envs.EnvConfig` fields (``device="auv"``,
-    ``cloud_particles=2000``, ...).
+    ``cloud_particles=2000``, ...). ``cloud``: a ``subsearch drift`` cloud.npz of the scenario,
+    its particles and seed the env's (:mod:`.cloud_file`).
     """
     names = policies.split(",") if isinstance(policies, str) else list(policies)
+    if cloud is not None:
+        env_config = cloud_env(cloud, env_config)
     config = EvaluationConfig(
         policies=tuple(name.strip() for name in names),
         scenario=str(scenario),
@@ -286,6 +294,7 @@ def evaluate(
         num_envs=num_envs,
         bootstrap_resamples=bootstrap_resamples,
         env=env_config,
+        cloud=None if cloud is None else str(cloud),
     )
     return run_evaluation(config, out, progress)
 

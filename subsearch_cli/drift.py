@@ -3,6 +3,9 @@
     subsearch drift --scenario ionian --particles 100000 --seed 0 --out runs/drift
 
 writes ``cloud.npz``, ``summary.json`` and ``drift.png`` into ``--out`` and prints a summary.
+``cloud.npz`` records the scenario's sha256, the seed, the particle count and the drift code's
+stamp, so that ``subsearch evaluate --scenario ionian --cloud runs/drift/cloud.npz`` can search
+it without drifting again.
 """
 
 from __future__ import annotations

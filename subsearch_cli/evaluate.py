@@ -4,6 +4,9 @@
         --episodes 500 --seed 0 --out runs/evaluate
 
 writes ``results.json``, ``summary.md`` and ``pt.png`` into ``--out`` and prints the summary.
+``--cloud runs/drift/cloud.npz`` searches the cloud that ``subsearch drift`` wrote for the same
+``--scenario`` instead of drifting one (``agents.cloud_file``).
+
 With ``--devices`` the policies are a fleet's, scored by team on multi_search_v0
 (``agents.evaluation.evaluate_fleet``):
 
@@ -87,7 +90,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--num-envs", type=int, default=128, help="episodes stepped together (not with --devices)"
     )
     parser.add_argument(
-        "--cloud-particles", type=int, default=20000, help="Monte Carlo particles of the prior"
+        "--cloud-particles",
+        type=int,
+        default=None,
+        help="Monte Carlo particles of the prior (default: 20000; with --cloud, the file's)",
+    )
+    parser.add_argument(
+        "--cloud",
+        type=Path,
+        default=None,
+        metavar="FILE",
+        help="the cloud.npz of `subsearch drift` of this --scenario as the prior (a fixed "
+        "scenario, one device): no drift; its particles and seed are the env's",
     )
     parser.add_argument(
         "--bootstrap", type=int, default=2000, help="bootstrap resamples of the intervals"
@@ -100,6 +114,8 @@ def run(args: argparse.Namespace) -> int:
     if "ppo:" in args.policy:
         _one_torch_thread()
     if args.devices is not None:
+        if args.cloud is not None:
+            return _error("--cloud: not with --devices (a fleet's clouds are drifted for it)")
         return _run_fleet(args)
     if args.targets != 1:
         return _error("--targets: needs --devices (several targets are searched by a fleet)")
@@ -114,7 +130,8 @@ def run(args: argparse.Namespace) -> int:
             bootstrap_resamples=args.bootstrap,
             progress=not args.no_progress,
             device=args.device or "rov",
-            cloud_particles=args.cloud_particles,
+            cloud=args.cloud,
+            **_particles(args),
         )
     except (ConfigError, ValueError, OSError) as exc:
         return _error(str(exc))
@@ -126,6 +143,11 @@ def _report(out: Path, summary: str, files: tuple[str, ...], wall_s: float) -> i
     print(f"wrote {', '.join(str(Path(out, name)) for name in files)}")
     print(f"wall time {wall_s:.0f} s")
     return 0
+
+
+def _particles(args: argparse.Namespace) -> dict[str, int]:
+    """``--cloud-particles`` if given: else the env's default, or the ``--cloud`` file's."""
+    return {} if args.cloud_particles is None else {"cloud_particles": args.cloud_particles}
 
 
 def _error(message: str) -> int:
@@ -148,7 +170,7 @@ def _run_fleet(args: argparse.Namespace) -> int:
             out=args.out,
             bootstrap_resamples=args.bootstrap,
             progress=not args.no_progress,
-            cloud_particles=args.cloud_particles,
+            **_particles(args),
         )
     except (ConfigError, ValueError, OSError) as exc:
         return _error(str(exc))

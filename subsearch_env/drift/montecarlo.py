@@ -17,6 +17,7 @@ from ..resources import check_bytes
 from ..scenario import Scenario
 from .lanes import integrate
 from .physics import Constants, DriftParams
+from .provenance import kernel_stamp, scenario_digest
 from .step import STATUS_NAMES
 
 __all__ = ["DriftResult", "drift_params", "sample_release", "simulate_drift"]
@@ -85,7 +86,11 @@ class DriftResult:
         }
 
     def save(self, directory: str | Path) -> None:
-        """Write ``cloud.npz`` and ``summary.json`` into ``directory``, each whole or not at all."""
+        """Write ``cloud.npz`` and ``summary.json`` into ``directory``, each whole or not at all.
+
+        ``cloud.npz`` records what the cloud was made from (:mod:`.provenance`):
+        ``scenario_sha256``, ``seed``, ``n_particles`` and ``kernel_stamp``.
+        """
         directory = Path(directory)
         directory.mkdir(parents=True, exist_ok=True)
         with atomic_path(directory / "cloud.npz") as tmp:
@@ -98,6 +103,9 @@ class DriftResult:
                 time_to_rest_s=self.time_to_rest_s,
                 trajectories_m=self.trajectories_m,
                 seed=self.seed,
+                n_particles=self.n_particles,
+                scenario_sha256=scenario_digest(self.scenario),
+                kernel_stamp=kernel_stamp(),
             )
         summary = json.dumps(_finite_or_none(self.summary()), indent=2, allow_nan=False)
         write_text(directory / "summary.json", summary + "\n")

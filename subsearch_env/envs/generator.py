@@ -11,7 +11,7 @@ import functools
 
 import numpy as np
 
-from ..drift import simulate_drift
+from ..drift.cache import cached_cloud
 from ..scenario import Scenario
 
 __all__ = ["resting_cloud", "scenario_bank", "scenario_variants"]
@@ -23,10 +23,9 @@ def resting_cloud(scenario: Scenario, n_particles: int, seed: int) -> np.ndarray
 
     Particles that never came to rest (still moving at the time limit, or off the grid) are
     kept where they were last seen: the searcher's prior must hold every place the truth can be.
+    Drifted once per machine: the disk cache (``drift.cache``) holds it across processes.
     """
-    cloud = simulate_drift(scenario, n_particles, seed).final_m[:, :2].copy()
-    cloud.setflags(write=False)
-    return cloud
+    return cached_cloud(scenario, n_particles, seed)
 
 
 def scenario_bank(scenario: Scenario, n_particles: int, seed: int) -> tuple[np.ndarray, ...]:
