@@ -259,3 +259,22 @@ def test_a_cloud_drifted_by_other_code_is_used_with_a_warning(
     with pytest.warns(CacheWarning, match="drifted by other code"):
         result = evaluate("greedy", episodes=1, num_envs=1, cloud=other, **FAST)
     assert result.config.env.cloud_seed == 3
+
+
+def test_a_convoy_cloud_is_cached_on_disk_too(monkeypatch):
+    """The fleet's joint clouds (k vehicles a sample) take the same disk cache."""
+    from subsearch_env.drift import interaction
+
+    convoy = interaction.ConvoyConfig()
+    scenario = load_scenario("ionian")
+    first = interaction.joint_resting_cloud.__wrapped__(scenario, 64, 2, 5, convoy)
+
+    def no_drift(*args, **kwargs):
+        raise AssertionError("drifted again: the cache missed")
+
+    monkeypatch.setattr(interaction, "simulate_convoy", no_drift)
+    again = interaction.joint_resting_cloud.__wrapped__(scenario, 64, 2, 5, convoy)
+    assert again.shape == (64, 2, 2) and np.array_equal(first, again)
+    other = interaction.ConvoyConfig(spacing_m=30.0)
+    with pytest.raises(AssertionError, match="drifted again"):
+        interaction.joint_resting_cloud.__wrapped__(scenario, 64, 2, 5, other)

@@ -24,7 +24,7 @@ import os
 import warnings
 import zipfile
 import zlib
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
@@ -43,6 +43,7 @@ __all__ = [
     "CloudFile",
     "cache_dir",
     "cached_cloud",
+    "cached_positions",
     "cloud_key",
     "kernel_stamp",
     "read_cloud_file",
@@ -75,17 +76,21 @@ def cache_dir() -> Path | None:
     return Path(base) / "subsearch"
 
 
-def cloud_key(scenario: Scenario, n_particles: int, seed: int) -> str:
-    """The name of a cloud: sha256 over the scenario, the particles, the seed and the code."""
+def cloud_key(scenario: Scenario, n_particles: int, seed: int, *extra: object) -> str:
+    """The name of a cloud: sha256 over the scenario, the particles, the seed, the code and
+    ``extra`` (what else the cloud depends on, e.g. a convoy's config, as text)."""
     words = (_FORMAT, scenario_digest(scenario), int(n_particles), int(seed), kernel_stamp())
-    return hashlib.sha256("\0".join(map(str, words)).encode()).hexdigest()
+    return hashlib.sha256("\0".join(map(str, words + extra)).encode()).hexdigest()
 
 
-def _checked(cloud: np.ndarray, n_particles: int, name: str) -> np.ndarray:
-    """``cloud`` if it is (n_particles, 2) finite float64, read-only; ValueError otherwise."""
-    if cloud.dtype != np.float64 or cloud.shape[1:] != (2,) or len(cloud) != n_particles:
+def _checked(cloud: np.ndarray, n_particles: int, name: str, k: int | None = None) -> np.ndarray:
+    """``cloud`` if it is (n_particles, 2) finite float64 (or (n_particles, k, 2): k vehicles
+    each), read-only; ValueError otherwise."""
+    point = (2,) if k is None else (k, 2)
+    if cloud.dtype != np.float64 or cloud.shape[1:] != point or len(cloud) != n_particles:
         raise ValueError(
-            f"{name}: {cloud.dtype} of shape {cloud.shape}, not float64 of {n_particles} points"
+            f"{name}: {cloud.dtype} of shape {cloud.shape}, not float64 of {n_particles} "
+            f"samples of shape {point}"
         )
     if not np.isfinite(cloud).all():
         raise ValueError(f"{name}: non-finite positions")
@@ -101,13 +106,13 @@ def _open_npz(path: Path) -> np.lib.npyio.NpzFile:
     return data
 
 
-def _read(path: Path, key: str, n_particles: int) -> np.ndarray | None:
+def _read(path: Path, key: str, n_particles: int, k: int | None) -> np.ndarray | None:
     """The cloud stored at ``path``; None, with a warning, if it is not the one ``key`` names."""
     try:
         with _open_npz(path) as data:
             if str(data["key"]) != key:
                 raise ValueError("it records another key")
-            return _checked(data["resting_m"], n_particles, "resting_m")
+            return _checked(data["resting_m"], n_particles, "resting_m", k)
     except (FileNotFoundError, NotADirectoryError):  # not cached yet
         return None
     except _READ_ERRORS as exc:
@@ -132,11 +137,22 @@ def cached_cloud(scenario: Scenario, n_particles: int, seed: int) -> np.ndarray:
     key = cloud_key(scenario, n_particles, seed)
     if key in _supplied:
         return _supplied[key]
+    return cached_positions(
+        key, n_particles, None, lambda: simulate_drift(scenario, n_particles, seed).final_m
+    )
+
+
+def cached_positions(
+    key: str, n_samples: int, k: int | None, drift: Callable[[], np.ndarray]
+) -> np.ndarray:
+    """The horizontal positions, read-only, of the cloud named ``key`` (:func:`cloud_key`):
+    (n_samples, 2), or (n_samples, k, 2) for k vehicles a sample; read from the disk cache,
+    else ``drift()``'s final positions (their x, y kept) and stored."""
     folder = cache_dir()
     path = None if folder is None else folder / "clouds" / f"{key}.npz"
-    if path is not None and (cloud := _read(path, key, n_particles)) is not None:
+    if path is not None and (cloud := _read(path, key, n_samples, k)) is not None:
         return cloud
-    cloud = simulate_drift(scenario, n_particles, seed).final_m[:, :2].copy()
+    cloud = np.ascontiguousarray(drift()[..., :2])
     cloud.setflags(write=False)
     if path is not None:
         _write(path, key, cloud)

@@ -45,6 +45,7 @@ the paper's "interaction when close" suggests.
 from __future__ import annotations
 
 import functools
+import json
 import math
 import time
 from dataclasses import dataclass, field
@@ -53,10 +54,11 @@ import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..config import Config, ConfigError, bounded
+from ..config import Config, ConfigError, bounded, to_mapping
 from ..ocean import build_ocean
 from ..scenario import Scenario
 from ._jit import FASTMATH
+from .cache import cached_positions, cloud_key
 from .montecarlo import drift_params, sample_release
 from .physics import Constants, forcing_row, inertia_kg, motion, vehicle
 from .step import (
@@ -371,6 +373,11 @@ def joint_resting_cloud(
     Like ``envs.generator.resting_cloud``, vehicles that never came to rest are kept where they
     were last seen.
     """
-    cloud = simulate_convoy(scenario, n_samples, n_vehicles, seed, convoy).final_m[..., :2].copy()
-    cloud.setflags(write=False)
-    return cloud
+    convoy_text = json.dumps(to_mapping(convoy), sort_keys=True)
+    key = cloud_key(scenario, n_samples, seed, "convoy", n_vehicles, convoy_text)
+    return cached_positions(
+        key,
+        n_samples,
+        n_vehicles,
+        lambda: simulate_convoy(scenario, n_samples, n_vehicles, seed, convoy).final_m,
+    )
