@@ -1,4 +1,4 @@
-"""The ``subsearch`` command line: drift, devices, evaluate, train, sensitivity and demo.
+"""The ``subsearch`` command line: drift, devices, evaluate, train, sensitivity, demo, scenario.
 
 It sits above every layer it drives (the library ``subsearch_env``, ``baselines`` and
 ``agents``), none of which imports it. Each sub-command is a module with
@@ -17,7 +17,7 @@ from subsearch_env import sensitivity_cli
 from subsearch_env.config import ConfigError
 from subsearch_env.search import devices_cli
 
-from . import demo, drift, evaluate, train
+from . import demo, drift, evaluate, scenario, train
 from .args import positive_int, writable_dir
 
 __all__ = ["build_parser", "main", "positive_int", "writable_dir"]
@@ -36,6 +36,7 @@ COMMANDS: dict[str, tuple[ModuleType, str]] = {
         "how the resting cloud moves as one parameter varies (paper §8)",
     ),
     "demo": (demo, "the main job on the built-in default scenario"),
+    "scenario": (scenario, "draw a problem instance (scenario + device or fleet) by seed"),
 }
 
 

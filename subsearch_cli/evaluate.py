@@ -99,6 +99,8 @@ def run(args: argparse.Namespace) -> int:
     """Evaluate and write the results; 0 on success, 2 (message on stderr) for bad input."""
     if "ppo:" in args.policy:
         _one_torch_thread()
+    if args.device is None and args.devices is None:
+        _searcher_from_instance(args)
     if args.devices is not None:
         return _run_fleet(args)
     if args.targets != 1:
@@ -153,6 +155,21 @@ def _run_fleet(args: argparse.Namespace) -> int:
     except (ConfigError, ValueError, OSError) as exc:
         return _error(str(exc))
     return _report(args.out, "team_summary.md", FLEET_OUTPUT_FILES, result.report["wall_s"])
+
+
+def _searcher_from_instance(args: argparse.Namespace) -> None:
+    """An instance file's ``env:`` (``subsearch scenario``) stands in for --device, or for
+    --devices and --targets (a --targets other than 1 wins)."""
+    if not Path(args.scenario).suffix:
+        return  # a shipped scenario's name: the default device
+    from subsearch_env.envs.instances import read_instance
+
+    env = read_instance(args.scenario).env
+    if env.fleet:
+        args.devices = env.devices
+        args.targets = env.n_targets if args.targets == 1 else args.targets
+    else:
+        args.device = env.device
 
 
 def _one_torch_thread() -> None:

@@ -142,16 +142,7 @@ def _density_columns(scenario: Scenario, frame: LocalFrame, max_depth_m: float) 
         depth = np.arange(0.0, max_depth_m + 101.0, 1.0)
         rho = teos10_density(depth, *profile, host.lat_deg, host.lon_deg)
         return _DensityColumns(depth, np.ascontiguousarray(rho[None, None]))
-    # Eq 18: a column per climatology node; 5-m steps keep the table small over deep basins.
-    depth = np.arange(0.0, max_depth_m + 105.0, 5.0)
-    n_lat, n_lon = ts.lat_deg.size, ts.lon_deg.size
-    rho = np.empty((n_lat, n_lon, depth.size))
-    for i in range(n_lat):
-        for j in range(n_lon):
-            # Land nodes borrow the nearest wet column, so coasts interpolate from the sea.
-            lat, lon = ts.lat_deg[i], ts.lon_deg[j]
-            profile = ts.profile_at(lat, lon)
-            rho[i, j] = teos10_density(depth, *profile, float(lat), float(lon))
+    depth, rho = _node_columns(sea.region, max_depth_m)
     x0, y0 = frame.to_ned(ts.lat_deg[0], ts.lon_deg[0])
     return _DensityColumns(
         depth,
@@ -161,6 +152,26 @@ def _density_columns(scenario: Scenario, frame: LocalFrame, max_depth_m: float) 
         float(y0),
         float(np.diff(ts.lon_deg).mean()) * frame.metres_per_deg_lon,
     )
+
+
+@functools.lru_cache(maxsize=4)
+def _node_columns(region: str, max_depth_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """Eq 18's rho(z) at every T/S node of ``region``: the same for every scenario there
+    (only the frame moves), so computed once (0.6 s for the Caribbean's 594 columns) and
+    shared by their oceans, which only read it."""
+    ts = shipped_ts(region)
+    # A column per climatology node; 5-m steps keep the table small over deep basins.
+    depth = np.arange(0.0, max_depth_m + 105.0, 5.0)
+    n_lat, n_lon = ts.lat_deg.size, ts.lon_deg.size
+    rho = np.empty((n_lat, n_lon, depth.size))
+    for i in range(n_lat):
+        for j in range(n_lon):
+            # Land nodes borrow the nearest wet column, so coasts interpolate from the sea.
+            lat, lon = ts.lat_deg[i], ts.lon_deg[j]
+            profile = ts.profile_at(lat, lon)
+            rho[i, j] = teos10_density(depth, *profile, float(lat), float(lon))
+    depth.setflags(write=False)  # (rho stays writable: the kernels are compiled for that)
+    return depth, rho
 
 
 @functools.lru_cache(maxsize=16)
