@@ -32,6 +32,7 @@ from tqdm import tqdm
 
 from baselines import Policy
 from subsearch_env.atomic import atomic_path, write_bytes
+from subsearch_env.config import ConfigError
 
 from .model_files import record_checkpoint, sha256_hex
 from .runner import EpisodeOutcomes, agents_per_episode, episodes_per_batch, run_episodes
@@ -46,6 +47,7 @@ __all__ = [
     "agents_per_episode",
     "held_out",
     "latest_checkpoint",
+    "read_history",
     "save_atomic",
 ]
 
@@ -213,9 +215,7 @@ class HeldOutEval(BaseCallback):
         self.eval_venv, self.seed, self.every_steps = eval_venv, seed, every_steps
         self.history_path, self.best_path = history_path, best_path
         self._progress = progress
-        self.history: list[dict[str, Any]] = (
-            json.loads(history_path.read_text()) if history_path.is_file() else []
-        )
+        self.history = read_history(history_path)
 
     @property
     def last_steps(self) -> int | None:
@@ -253,6 +253,37 @@ class HeldOutEval(BaseCallback):
                 f"eval: {result.mean_time_h:.2f} h, found {result.success_rate:.0%}"
             )
         return result
+
+
+def read_history(path: Path) -> list[dict[str, Any]]:
+    """The held-out evaluations in ``path`` ([] if there is none yet); ConfigError naming the
+    file if it is not the list :class:`HeldOutEval` writes."""
+    if not path.is_file():
+        return []
+    try:
+        history = json.loads(path.read_bytes().decode())
+    except (UnicodeDecodeError, ValueError, RecursionError) as exc:
+        raise ConfigError(f"{path}: corrupt evaluation history, not valid JSON ({exc})") from None
+    except OSError as exc:
+        raise ConfigError(f"{path}: cannot read ({exc.strerror})") from None
+    if not isinstance(history, list):
+        raise ConfigError(f"{path}: corrupt evaluation history, not a list of evaluations")
+    for k, entry in enumerate(history):
+        steps = entry.get("timesteps") if isinstance(entry, dict) else None
+        score = entry.get("mean_return") if isinstance(entry, dict) else None
+        if (
+            isinstance(steps, bool)
+            or not isinstance(steps, int)
+            or steps < 0
+            or isinstance(score, bool)
+            or not isinstance(score, (int, float))
+            or not math.isfinite(score)
+        ):
+            raise ConfigError(
+                f"{path}: corrupt evaluation history: entry {k} needs timesteps (an integer "
+                ">= 0) and mean_return (a finite number)"
+            )
+    return history
 
 
 class Checkpointer(BaseCallback):

@@ -451,7 +451,7 @@ def read_meta(path: Path) -> dict[str, Any]:
         return {}
     try:
         meta = json.loads(path.read_bytes().decode())
-    except (UnicodeDecodeError, ValueError) as exc:
+    except (UnicodeDecodeError, ValueError, RecursionError) as exc:  # RecursionError: [[[[...
         raise ConfigError(f"{path}: corrupt run record, not valid JSON ({exc})") from None
     except OSError as exc:
         raise ConfigError(f"{path}: cannot read ({exc.strerror})") from None

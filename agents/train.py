@@ -69,6 +69,7 @@ from .callbacks import (
     ProgressBar,
     StopOnSignal,
     latest_checkpoint,
+    read_history,
     save_atomic,
 )
 from .cells import CellActions, CellGeometry, CellPolicy
@@ -282,7 +283,7 @@ def _write_meta(out_dir: Path, segment: dict[str, Any], index: int | None = None
             "segments": [],
         }
     if index is None:
-        for killed in meta["segments"]:
+        for killed in meta.setdefault("segments", []):
             if isinstance(killed, dict) and killed.get("status") == "running":
                 killed["status"] = "interrupted"
                 killed.setdefault("to_steps", segment["from_steps"])
@@ -340,6 +341,7 @@ def _open_run(config: TrainConfig, out_dir: Path, resume: bool) -> tuple[Path, b
         _check_resumable(load_train_config(out_dir / "config.yaml"), config, out_dir)
         blob = verified_checkpoint(checkpoint, out_dir / "meta.json")
         _check_checkpoint(checkpoint, blob, config)
+        read_history(out_dir / "eval_history.json")  # a corrupt one: refused before any work
     elif checkpoint is not None or (out_dir / "model.zip").exists():
         raise ConfigError(
             f"{out_dir}: already holds a training run; resume it or choose another directory"

@@ -54,6 +54,6 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return int(args.run(args))
-    except (ConfigError, FileNotFoundError) as exc:
+    except (ConfigError, OSError) as exc:  # a bad file, a full disk: one line, not a traceback
         print(f"subsearch {args.command}: error: {exc}", file=sys.stderr)
         return 2

@@ -4,20 +4,21 @@
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
 from agents.demo import run_demo
 from subsearch_env.warmup import warm_kernels
+
+from .args import output_dir, positive_int, seed
 
 __all__ = ["add_arguments", "run"]
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """The options of ``subsearch demo``."""
-    parser.add_argument("--out", type=Path, default=Path("runs/demo"))
-    parser.add_argument("--particles", type=int, default=100_000)
-    parser.add_argument("--episodes", type=int, default=500)
-    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--out", type=output_dir, default="runs/demo")
+    parser.add_argument("--particles", type=positive_int, default=100_000)
+    parser.add_argument("--episodes", type=positive_int, default=500)
+    parser.add_argument("--seed", type=seed, default=0)
 
 
 def run(args: argparse.Namespace) -> int:

@@ -13,7 +13,7 @@ from __future__ import annotations
 import argparse
 import json
 
-from .args import positive_int, writable_dir
+from .args import positive_int, seed, writable_dir
 
 __all__ = ["add_arguments", "run"]
 
@@ -22,7 +22,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     """The options of ``subsearch drift``."""
     parser.add_argument("--scenario", default="ionian", help="shipped scenario name or YAML path")
     parser.add_argument("--particles", type=positive_int, default=100_000)
-    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--seed", type=seed, default=0)
     parser.add_argument("--trajectories", type=int, default=12, help="tracks kept for the map")
     parser.add_argument("--out", type=writable_dir, required=True)
 

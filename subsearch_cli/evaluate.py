@@ -28,7 +28,7 @@ from baselines.multi import MULTI_BASELINES
 from subsearch_env.config import ConfigError
 from subsearch_env.search.devices import get_device
 
-from .args import positive_int
+from .args import output_dir, positive_int, seed
 
 __all__ = ["add_arguments", "run"]
 
@@ -84,8 +84,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="with --devices: submersibles lost together (default: 1)",
     )
     parser.add_argument("--episodes", type=int, default=500, help="episodes per policy")
-    parser.add_argument("--seed", type=int, default=0, help="episode k is seeded seed + k")
-    parser.add_argument("--out", type=Path, default=Path("runs/evaluate"), help="output folder")
+    parser.add_argument("--seed", type=seed, default=0, help="episode k is seeded seed + k")
+    parser.add_argument(
+        "--out", type=output_dir, default=Path("runs/evaluate"), help="output folder"
+    )
     parser.add_argument(
         "--num-envs", type=int, default=128, help="episodes stepped together (not with --devices)"
     )

@@ -17,7 +17,7 @@ from pathlib import Path
 from agents.config import DEFAULT_CONFIG, load_train_config
 from subsearch_env.config import ConfigError
 
-from .args import positive_int
+from .args import output_dir, positive_int
 
 __all__ = ["add_arguments", "run"]
 
@@ -42,7 +42,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help=f"training YAML (default: the shipped {DEFAULT_CONFIG.name}; with --resume: the "
         "run's own config.yaml)",
     )
-    parser.add_argument("--out", type=Path, required=True, metavar="DIR", help="run directory")
+    parser.add_argument(
+        "--out", type=output_dir, required=True, metavar="DIR", help="run directory"
+    )
     parser.add_argument(
         "--resume",
         action="store_true",

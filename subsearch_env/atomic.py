@@ -30,9 +30,12 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
         with open(tmp, "rb+") as written:  # its data on disk before the name points at it
             os.fsync(written.fileno())
         os.replace(tmp, path)
-    except BaseException:
+    except BaseException as exc:
         with suppress(OSError):
             tmp.unlink()
+        if isinstance(exc, OSError) and exc.errno is not None:
+            # name the file the caller asked for, not the temporary one that is gone
+            raise OSError(exc.errno, exc.strerror, str(path)) from exc
         raise
 
 

@@ -16,11 +16,19 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any, ClassVar, Literal, TypeVar, Union, get_args, get_origin
 
+import numpy as np
 import yaml
 
 __all__ = ["Config", "ConfigError", "bounded", "from_mapping", "load_yaml", "to_mapping"]
 
 C = TypeVar("C", bound="Config")
+
+# Integer fields hold what numpy and the compiled code hold: a signed 64-bit integer.
+INT_MIN, INT_MAX = -(2**63), 2**63 - 1
+# Configs nest a few levels (a training config's env.config.reward is the deepest, 4): a YAML
+# nested deeper is not a config, and deep enough it would overflow the parser's recursion.
+MAX_YAML_DEPTH = 32
+_SHOWN_CHARS = 120  # a value quoted in an error is cut to this many characters
 
 
 class ConfigError(ValueError):
@@ -63,6 +71,20 @@ def bounded(
     )
 
 
+def _shown(value: Any) -> str:
+    """``repr(value)`` for an error message, kept short: a 400-digit integer or a long list
+    would otherwise make the one line of the message a page."""
+    if isinstance(value, (int, np.integer)) and not isinstance(value, (bool, np.bool_)):
+        bits = abs(int(value)).bit_length()
+        if bits > 13_000:  # past Python's 4,300 digits of int -> str
+            return f"an integer of about {int(bits * math.log10(2)) + 1} digits"
+        if bits > 64:
+            text = str(int(value))
+            return f"{text[:6]}...{text[-3:]} ({len(text.lstrip('-'))} digits)"
+    text = repr(value)
+    return text if len(text) <= _SHOWN_CHARS else f"{text[: _SHOWN_CHARS - 3]}..."
+
+
 def _type_name(tp: Any) -> str:
     return getattr(tp, "__name__", None) or str(tp).replace("typing.", "")
 
@@ -87,7 +109,7 @@ class Config:
                 numbers = value if isinstance(value, tuple) else (value,)
                 for number in numbers:
                     if number is not None and (problem := bounds.check(number)):
-                        raise ConfigError(f"{f.name} = {value!r}: {problem}")
+                        raise ConfigError(f"{f.name} = {_shown(value)}: {problem}")
             object.__setattr__(self, f.name, value)
         self.validate()
 
@@ -115,45 +137,58 @@ def _coerce(value: Any, tp: Any, name: str) -> Any:
             except ConfigError as exc:
                 errors.append(str(exc))
         raise ConfigError(
-            errors[0] if len(errors) == 1 else f"{name} = {value!r}: {'; '.join(errors)}"
+            errors[0] if len(errors) == 1 else f"{name} = {_shown(value)}: {'; '.join(errors)}"
         )
     if origin is Literal:
         if value not in get_args(tp):
             allowed = ", ".join(repr(a) for a in get_args(tp))
-            raise ConfigError(f"{name} = {value!r}: must be one of {allowed}")
+            raise ConfigError(f"{name} = {_shown(value)}: must be one of {allowed}")
         return value
     if origin is tuple:
         if not isinstance(value, (list, tuple)):
-            raise ConfigError(f"{name} = {value!r}: must be a list")
+            raise ConfigError(f"{name} = {_shown(value)}: must be a list")
         args = get_args(tp)
         if len(args) == 2 and args[1] is Ellipsis:
             return tuple(_coerce(v, args[0], f"{name}[{i}]") for i, v in enumerate(value))
         if len(value) != len(args):
-            raise ConfigError(f"{name} = {value!r}: must have exactly {len(args)} entries")
+            raise ConfigError(f"{name} = {_shown(value)}: must have exactly {len(args)} entries")
         return tuple(_coerce(v, a, f"{name}[{i}]") for i, (v, a) in enumerate(zip(value, args)))
     if isinstance(tp, type) and issubclass(tp, Config):
         if isinstance(value, tp):
             return value
         if isinstance(value, Mapping):
             return from_mapping(tp, value, name)
-        raise ConfigError(f"{name} = {value!r}: must be a mapping of {tp.__name__} fields")
+        raise ConfigError(f"{name} = {_shown(value)}: must be a mapping of {tp.__name__} fields")
     if tp is float:
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise ConfigError(f"{name} = {value!r}: must be a number")
-        if not math.isfinite(value):
-            raise ConfigError(f"{name} = {value!r}: must be finite")
-        return float(value)
+        # numpy's numbers are accepted as Python's: a float64 is a float, an int64 an int
+        if isinstance(value, (bool, np.bool_)) or not isinstance(
+            value, (int, float, np.integer, np.floating)
+        ):
+            raise ConfigError(f"{name} = {_shown(value)}: must be a number")
+        try:
+            number = float(value)
+        except OverflowError:  # an integer beyond a float's range
+            raise ConfigError(
+                f"{name} = {_shown(value)}: must be finite (beyond a float's range, 1.8e308)"
+            ) from None
+        if not math.isfinite(number):
+            raise ConfigError(f"{name} = {_shown(value)}: must be finite")
+        return number
     if tp is int:
-        if isinstance(value, bool) or not isinstance(value, int):
-            raise ConfigError(f"{name} = {value!r}: must be an integer")
-        return value
+        if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+            raise ConfigError(f"{name} = {_shown(value)}: must be an integer")
+        if not INT_MIN <= value <= INT_MAX:
+            raise ConfigError(
+                f"{name} = {_shown(value)}: must be an integer in [-2**63, 2**63 - 1]"
+            )
+        return int(value)
     if tp is bool:
-        if not isinstance(value, bool):
-            raise ConfigError(f"{name} = {value!r}: must be true or false")
-        return value
+        if not isinstance(value, (bool, np.bool_)):
+            raise ConfigError(f"{name} = {_shown(value)}: must be true or false")
+        return bool(value)
     if tp is str:
         if not isinstance(value, str):
-            raise ConfigError(f"{name} = {value!r}: must be a string")
+            raise ConfigError(f"{name} = {_shown(value)}: must be a string")
         return value
     raise TypeError(f"unsupported config field type {_type_name(tp)} for {name}")
 
@@ -164,11 +199,18 @@ def from_mapping(cls: type[C], data: Mapping[str, Any], path: str = "") -> C:
     if not isinstance(data, Mapping):
         raise ConfigError(f"{path or cls.__name__}: must be a mapping, got {type(data).__name__}")
     fields = {f.name: f for f in dataclasses.fields(cls)}  # type: ignore[arg-type]
+    allowed = ", ".join(sorted(fields))
+    # YAML reads ``1:`` or ``true:`` as a number or a flag, which no field is named
+    unnamed = [key for key in data if not isinstance(key, str)]
+    if unnamed:
+        raise ConfigError(
+            f"{prefix}{_shown(unnamed[0])}: a key must be a field name, not the "
+            f"{type(unnamed[0]).__name__} {_shown(unnamed[0])} (allowed: {allowed})"
+        )
     unknown = sorted(set(data) - set(fields))
     if unknown:
-        raise ConfigError(
-            f"{prefix}{unknown[0]}: unknown key (allowed: {', '.join(sorted(fields))})"
-        )
+        key = unknown[0] if len(unknown[0]) <= _SHOWN_CHARS else unknown[0][:_SHOWN_CHARS] + "..."
+        raise ConfigError(f"{prefix}{key}: unknown key (allowed: {allowed})")
     hints = cls._field_types()
     kwargs = {}
     for key, value in data.items():
@@ -243,21 +285,86 @@ class _UniqueKeyLoader(yaml.SafeLoader):
         return super().construct_mapping(node, deep)
 
 
+def _yaml_error(exc: yaml.YAMLError) -> str:
+    """PyYAML's error on one line: where, then what (its own text spans several lines)."""
+    mark = getattr(exc, "problem_mark", None)
+    problem = getattr(exc, "problem", None)
+    if isinstance(exc, yaml.reader.ReaderError):
+        return f"position {exc.position}: not valid YAML ({exc.reason})"
+    if mark is None or problem is None:
+        return f"not valid YAML ({' '.join(str(exc).split())})"
+    context = getattr(exc, "context", None)
+    what = f"{context}, {problem}" if context else problem
+    return f"line {mark.line + 1}, column {mark.column + 1}: not valid YAML ({what})"
+
+
+def _yaml_depth(data: Any) -> int:
+    """How deeply ``data`` nests lists and mappings, without recursion (a YAML alias may name
+    a node many times; each is measured once). ValueError if an alias makes a node hold
+    itself."""
+    depth: dict[int, int] = {}
+    on_path: set[int] = set()
+    stack: list[tuple[Any, bool]] = [(data, False)]
+    while stack:
+        node, done = stack.pop()
+        if not isinstance(node, (dict, list)):
+            continue
+        children = [
+            c for c in (node.values() if isinstance(node, dict) else node)
+            if isinstance(c, (dict, list))
+        ]  # fmt: skip
+        if done:
+            on_path.discard(id(node))
+            depth[id(node)] = 1 + max((depth[id(c)] for c in children), default=0)
+            continue
+        if id(node) in on_path:
+            raise ValueError("an alias makes a node hold itself")
+        if id(node) in depth:
+            continue
+        on_path.add(id(node))
+        stack.append((node, True))
+        stack.extend((c, False) for c in children if id(c) not in depth)
+    return depth.get(id(data), 0)
+
+
 def load_yaml(path: str | Path) -> Any:
-    """Read a YAML file safely; a missing, empty or malformed file, or a mapping that repeats
-    a key, raises ConfigError."""
+    """Read a YAML file safely; a missing, unreadable, empty, malformed or too deeply nested
+    file, one not UTF-8, or a mapping that repeats a key, raises ConfigError."""
     path = Path(path)
     if not path.is_file():
         raise ConfigError(f"{path}: no such config file")
     try:
-        data = yaml.load(path.read_text(), Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise ConfigError(f"{path}: cannot read ({exc.strerror})") from None
+    try:
+        text = raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise ConfigError(
+            f"{path}: not UTF-8 text (byte 0x{raw[exc.start]:02x} at offset {exc.start}); "
+            "a config is a UTF-8 YAML file"
+        ) from None
+    too_deep = f"{path}: nested more than {MAX_YAML_DEPTH} levels deep; a config nests a few"
+    try:
+        data = yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader
     except _DuplicateKey as dup:
         raise ConfigError(
-            f"{path}: line {dup.line}: duplicate key {dup.key!r} (first at line "
+            f"{path}: line {dup.line}: duplicate key {_shown(dup.key)} (first at line "
             f"{dup.first_line}); each key may appear once"
         ) from None
     except yaml.YAMLError as exc:
-        raise ConfigError(f"{path}: not valid YAML ({exc})") from None
+        raise ConfigError(f"{path}: {_yaml_error(exc)}") from None
+    except RecursionError:
+        raise ConfigError(too_deep) from None
+    except (ValueError, OverflowError) as exc:  # a value PyYAML cannot build: 10**5000, 2020-13-01
+        first = (str(exc).splitlines() or [type(exc).__name__])[0]
+        raise ConfigError(f"{path}: not valid YAML ({first})") from None
     if data is None:
         raise ConfigError(f"{path}: empty file: a config must set its fields (no YAML in it)")
+    try:
+        depth = _yaml_depth(data)
+    except ValueError as exc:
+        raise ConfigError(f"{path}: {exc}; a config is a tree") from None
+    if depth > MAX_YAML_DEPTH:
+        raise ConfigError(too_deep)
     return data

@@ -15,9 +15,9 @@ from __future__ import annotations
 import argparse
 import re
 import sys
-from pathlib import Path
 
 from .atomic import write_text
+from .cli_args import output_dir, seed
 from .config import ConfigError
 from .ocean import load_scenario
 from .sensitivity import PARAMETERS, parse_range, sensitivity
@@ -48,8 +48,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--steps", type=int, default=9, help="points in the range, >= 2")
     parser.add_argument("--particles", type=int, default=20_000, help="particles per step")
-    parser.add_argument("--seed", type=int, default=0, help="the seed of every step")
-    parser.add_argument("--out", type=Path, required=True, help="output directory")
+    parser.add_argument("--seed", type=seed, default=0, help="the seed of every step")
+    parser.add_argument("--out", type=output_dir, required=True, help="output directory")
 
 
 def run(args: argparse.Namespace) -> int:

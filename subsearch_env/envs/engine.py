@@ -19,6 +19,7 @@ from gymnasium import spaces
 
 from ..config import ConfigError
 from ..ocean import build_ocean, load_scenario
+from ..resources import check_bytes
 from ..scenario import Scenario
 from ..search.belief import grid_covering, histogram, resolve_kind
 from ..search.devices import DeviceSpec, get_device
@@ -37,6 +38,7 @@ from .types import (
     ObsLayout,
     RewardPart,
     allocate,
+    array_specs,
 )
 
 __all__ = ["INFO_KEYS", "SearchEngine"]
@@ -173,11 +175,24 @@ class SearchEngine:
         )
         self.layout = ObsLayout.of(obs_cfg.coarse_cells, obs_cfg.window_cells, self.n_agents)
         p = self.params
-        self.state: EnvState = allocate(EnvState, {
+        sizes = {
             "E": self.n_episodes, "A": self.n_agents, "K": self.n_targets,
             "N": p.prior_particles.shape[1], "X": p.prior_cells.shape[1],
             "Y": p.prior_cells.shape[2], "C": obs_cfg.coarse_cells, "D": self.layout.size,
-        })  # fmt: skip
+        }  # fmt: skip
+        # each episode holds its own belief (cells and particle weights): E of them can ask
+        # for more memory than the machine has
+        check_bytes(
+            "num_envs", self.n_episodes,
+            f"episodes of a {sizes['X']} x {sizes['Y']}-cell belief (belief.cell_m = "
+            f"{self.belief_config.cell_m:g}) and {sizes['N']} particle weights each",
+            sum(
+                np.prod(spec.resolve(sizes), dtype=np.float64) * np.dtype(spec.dtype).itemsize
+                for spec in array_specs(EnvState).values()
+            ),
+            "lower num_envs, raise belief.cell_m or lower cloud_particles",
+        )  # fmt: skip
+        self.state: EnvState = allocate(EnvState, sizes)
         self.discrete_table = discrete_actions()
         low, high = self.layout.bounds()
         self.single_observation_space = spaces.Box(low, high, dtype=np.float32)

@@ -78,7 +78,10 @@ def bottom_friction_velocity_mps(speed_mps: float, layer_m: float) -> float:
         return 0.0
     u_star = 0.03 * speed_mps
     for _ in range(50):
-        u_star = speed_mps / (2.5 * math.log(9.0 * u_star * layer_m / KINEMATIC_VISCOSITY_M2PS))
+        reach = 9.0 * u_star * layer_m / KINEMATIC_VISCOSITY_M2PS
+        if reach <= 1.0:  # a current too slow for a log layer (under a um/s): none
+            return 0.0
+        u_star = speed_mps / (2.5 * math.log(reach))
     return u_star
 
 
