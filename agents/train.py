@@ -38,6 +38,8 @@ import json
 import platform
 import subprocess
 import time
+import zipfile
+import zlib
 from collections.abc import Sequence
 from dataclasses import asdict
 from pathlib import Path
@@ -297,8 +299,14 @@ def _write_meta(out_dir: Path, segment: dict[str, Any], index: int | None = None
 
 def _check_checkpoint(path: Path, blob: bytes, config: TrainConfig) -> None:
     """Refuse a checkpoint whose architecture or step count does not fit the run's config
-    (read from its JSON, unpickling nothing)."""
+    (read from its JSON, unpickling nothing), or whose members do not match their CRC-32."""
     layout, p = model_layout(blob, str(path)), config.ppo
+    try:
+        damaged = zipfile.ZipFile(io.BytesIO(blob)).testzip()
+    except (zipfile.BadZipFile, zlib.error, EOFError, OSError, ValueError) as exc:
+        raise ConfigError(f"{path}: not a readable zip ({exc})") from None
+    if damaged is not None:
+        raise ConfigError(f"{path}: its {damaged} is damaged (CRC-32 mismatch); cannot resume")
     kwargs = layout.policy_kwargs
     activation = _ACTIVATIONS[p.activation].__name__
     for what, found, field, wanted in (

@@ -79,8 +79,8 @@ def _shown(value: Any) -> str:
         if bits > 13_000:  # past Python's 4,300 digits of int -> str
             return f"an integer of about {int(bits * math.log10(2)) + 1} digits"
         if bits > 64:
-            text = str(int(value))
-            return f"{text[:6]}...{text[-3:]} ({len(text.lstrip('-'))} digits)"
+            sign, digits = "-" if value < 0 else "", str(abs(int(value)))
+            return f"{sign}{digits[:6]}...{digits[-3:]} ({len(digits)} digits)"
     text = repr(value)
     return text if len(text) <= _SHOWN_CHARS else f"{text[: _SHOWN_CHARS - 3]}..."
 
@@ -265,7 +265,13 @@ class _DuplicateKey(Exception):
         self.key, self.line, self.first_line = key, line, first_line
 
 
-class _UniqueKeyLoader(yaml.SafeLoader):
+# libyaml's parser where PyYAML has it: the pure-Python one recurses a level a nesting (a
+# deep file overflows the stack) and takes seconds over a few thousand brackets; libyaml
+# stops at 1000 levels at once. Both build the same values (the constructor is Python's).
+_SafeLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+class _UniqueKeyLoader(_SafeLoader):  # type: ignore[misc,valid-type]
     """``safe_load`` that refuses a key given twice in one mapping (YAML keeps the last one
     silently). Keys merged in by ``<<`` may still be overridden, as YAML means them to be."""
 
@@ -285,12 +291,14 @@ class _UniqueKeyLoader(yaml.SafeLoader):
         return super().construct_mapping(node, deep)
 
 
-def _yaml_error(exc: yaml.YAMLError) -> str:
+def _yaml_error(exc: yaml.YAMLError, too_deep: str) -> str:
     """PyYAML's error on one line: where, then what (its own text spans several lines)."""
     mark = getattr(exc, "problem_mark", None)
     problem = getattr(exc, "problem", None)
     if isinstance(exc, yaml.reader.ReaderError):
         return f"position {exc.position}: not valid YAML ({exc.reason})"
+    if problem == "exceeded maximum nesting depth":  # libyaml's bound, 1000 levels
+        return too_deep
     if mark is None or problem is None:
         return f"not valid YAML ({' '.join(str(exc).split())})"
     context = getattr(exc, "context", None)
@@ -344,7 +352,7 @@ def load_yaml(path: str | Path) -> Any:
             f"{path}: not UTF-8 text (byte 0x{raw[exc.start]:02x} at offset {exc.start}); "
             "a config is a UTF-8 YAML file"
         ) from None
-    too_deep = f"{path}: nested more than {MAX_YAML_DEPTH} levels deep; a config nests a few"
+    too_deep = f"nested more than {MAX_YAML_DEPTH} levels deep; a config nests a few"
     try:
         data = yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader
     except _DuplicateKey as dup:
@@ -353,9 +361,9 @@ def load_yaml(path: str | Path) -> Any:
             f"{dup.first_line}); each key may appear once"
         ) from None
     except yaml.YAMLError as exc:
-        raise ConfigError(f"{path}: {_yaml_error(exc)}") from None
-    except RecursionError:
-        raise ConfigError(too_deep) from None
+        raise ConfigError(f"{path}: {_yaml_error(exc, too_deep)}") from None
+    except RecursionError:  # the pure-Python parser, a few hundred levels deep
+        raise ConfigError(f"{path}: {too_deep}") from None
     except (ValueError, OverflowError) as exc:  # a value PyYAML cannot build: 10**5000, 2020-13-01
         first = (str(exc).splitlines() or [type(exc).__name__])[0]
         raise ConfigError(f"{path}: not valid YAML ({first})") from None
@@ -366,5 +374,5 @@ def load_yaml(path: str | Path) -> Any:
     except ValueError as exc:
         raise ConfigError(f"{path}: {exc}; a config is a tree") from None
     if depth > MAX_YAML_DEPTH:
-        raise ConfigError(too_deep)
+        raise ConfigError(f"{path}: {too_deep}")
     return data

@@ -158,10 +158,9 @@ def test_an_episode_keeps_its_invariants(setup: dict[str, Any], seed: int, data:
     assert found_at == math.inf or (info["found"] and math.isfinite(found_at))
 
 
-
 def test_a_current_too_slow_for_a_log_layer_has_none() -> None:
-    """The first example this file found: a current of 1e-300 m/s had eq 6's fixed point take
-    the log of a negative number."""
+    """A current of 1e-300 m/s, which the drift strategy draws: eq 6's fixed point would take
+    the log of a number below 1 and fail; there is no log layer instead."""
     assert bottom_friction_velocity_mps(1e-300, 20.0) == 0.0
     assert bottom_friction_velocity_mps(1e-6, 20.0) > 0.0
     ionian = SHIPPED["ionian"]

@@ -171,7 +171,11 @@ def load_devices(path: str | Path | None = None) -> DeviceCatalogue:
     """The catalogue from ``path``, or the shipped ``configs/devices.yaml``."""
     if path is None:
         return _shipped_catalogue()
-    return from_mapping(DeviceCatalogue, load_yaml(path))
+    data = load_yaml(path)  # its errors name the file; so do those of the fields
+    try:
+        return from_mapping(DeviceCatalogue, data)
+    except ConfigError as exc:
+        raise ConfigError(f"{path}: {exc}") from None
 
 
 @functools.lru_cache(maxsize=1)
