@@ -11,17 +11,9 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from .args import seed
+
 __all__ = ["add_arguments", "run"]
-
-
-def _seed(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r}: must be an integer >= 0") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"{value}: must be >= 0")
-    return value
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -31,7 +23,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         default="generator",
         help="generator config: the shipped name (generator) or a YAML path",
     )
-    parser.add_argument("--seed", type=_seed, required=True, help="the seed (train: >= 1,000,000)")
+    parser.add_argument("--seed", type=seed, required=True, help="the seed (train: >= 1,000,000)")
     parser.add_argument("--out", type=Path, required=True, help="instance file to write")
     parser.add_argument(
         "--fleet", action="store_true", help="a fleet instance (1-3 devices, 1-3 targets)"

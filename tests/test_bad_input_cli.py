@@ -38,7 +38,7 @@ FAST = {
     "demo": ["demo", "--particles", "100", "--episodes", "1"],
     "train": ["train", "--no-progress"],
 }  # fmt: skip
-SEEDED = ("drift", "evaluate", "sensitivity", "demo")
+SEEDED = ("drift", "evaluate", "sensitivity", "demo", "scenario")  # scenario's --out: a file
 
 
 def _error_line(capsys: pytest.CaptureFixture[str], command: str) -> str:
@@ -65,7 +65,7 @@ def _exit_status(argv: list[str]) -> int:
 def test_a_negative_seed_is_refused_with_its_range(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], command: str
 ) -> None:
-    argv = [*FAST[command], "--seed", "-1", "--out", str(tmp_path / "out")]
+    argv = [*FAST.get(command, [command]), "--seed", "-1", "--out", str(tmp_path / "out")]
     assert _exit_status(argv) == 2
     assert _error_line(capsys, command).endswith(
         "argument --seed: -1: must be an integer in [0, 2**63 - 1]"
@@ -80,12 +80,14 @@ def test_a_negative_seed_is_refused_with_its_range(
         ("evaluate", "9223372036854775808", "--seed: 9223372036854775808: must be an integer in"),
         ("sensitivity", "9" * 400, "--seed: 99999999999999999999... (400 characters): must be"),
         ("demo", "1.5", "argument --seed: '1.5': must be an integer in [0, 2**63 - 1]"),
+        ("scenario", "-7", "argument --seed: -7: must be an integer in [0, 2**63 - 1]"),
     ],
 )
 def test_a_seed_that_is_no_seed_is_refused(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], command: str, seed: str, expected: str
 ) -> None:
-    assert _exit_status([*FAST[command], "--seed", seed, "--out", str(tmp_path / "o")]) == 2
+    argv = [*FAST.get(command, [command]), "--seed", seed, "--out", str(tmp_path / "o")]
+    assert _exit_status(argv) == 2
     assert expected in _error_line(capsys, command)
 
 

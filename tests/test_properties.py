@@ -29,7 +29,7 @@ from subsearch_env.scenario import Scenario
 LEFT_GRID = STATUS_NAMES.index("left_grid")
 SHIPPED = {name: load_scenario(name) for name in ("ionian", "caribbean", "ionian_random")}
 PROPERTY = settings(
-    max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow], print_blob=True
+    max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow], print_blob=True
 )
 MAX_STEPS = 300  # an episode's decisions checked (endurance ends most before)
 
