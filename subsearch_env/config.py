@@ -25,8 +25,8 @@ C = TypeVar("C", bound="Config")
 
 # Integer fields hold what numpy and the compiled code hold: a signed 64-bit integer.
 INT_MIN, INT_MAX = -(2**63), 2**63 - 1
-# Configs nest a few levels (a training config's env.config.reward is the deepest, 4): a YAML
-# nested deeper is not a config, and deep enough it would overflow the parser's recursion.
+# Configs nest a few levels (a frozen suite's instances, the deepest, 7): a YAML nested deeper
+# is not a config, and deep enough it would overflow a recursive parser.
 MAX_YAML_DEPTH = 32
 _SHOWN_CHARS = 120  # a value quoted in an error is cut to this many characters
 
