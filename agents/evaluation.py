@@ -43,7 +43,8 @@ the reference first: ``episodes``, ``found``, ``wall_s``, ``time_to_find_h`` (``
 ``median``, ``restricted_mean``), ``success_rate`` (``24h``, ``48h``, ``72h``),
 ``mean_cost_usd``, ``efficiency``, ``pt``, ``pt_ci95`` ([low, high]) and
 ``paired_vs_circular`` (``restricted_mean_time_h``, ``success_rate_72h``). Every statistic is
-``{"value": x, "ci95": [low, high]}``, null where it does not exist.
+``{"value": x, "ci95": [low, high]}``, null where it does not exist. A policy's key is its
+:func:`~.policies.short_name`: the spec as given, a model by its file name (``ppo:model.zip``).
 """
 
 from __future__ import annotations
@@ -65,7 +66,7 @@ from subsearch_env.config import Config, ConfigError, bounded, to_mapping
 from subsearch_env.envs import EnvConfig, SubSearchVectorEnv
 from subsearch_env.search.stone import StoneBound, stone_bound
 
-from .policies import PPO_PREFIX, load_policy, load_team, short_name
+from .policies import PPO_PREFIX, load_policy, load_team, policy_names, short_name
 from .reports import (
     FLEET_OUTPUT_FILES,
     FLEET_SCHEMA,
@@ -135,6 +136,7 @@ class EvaluationConfig(Config):
                 raise ConfigError(f"policy {name!r}: unknown policy (allowed: {allowed})")
         if len(set(self.policies)) != len(self.policies):
             raise ConfigError(f"policies = {list(self.policies)}: names must not repeat")
+        policy_names(self.policies)  # two models of one file name: refused
 
     @property
     def run_order(self) -> tuple[str, ...]:
@@ -237,7 +239,7 @@ def run_evaluation(
     # every policy is loaded (and a bad model refused) before any episode runs
     policies: dict[str, Policy] = {REFERENCE: circular}
     # a random policy's draws follow each episode's seed alone (the runner announces them)
-    policies.update((name, load_policy(name, env)) for name in config.run_order[1:])
+    policies.update((short_name(n), load_policy(n, env)) for n in config.run_order[1:])
     seeds = [config.seed + k for k in range(config.episodes)]
     outcomes = {}
     for name, policy in policies.items():
@@ -322,6 +324,7 @@ class FleetEvaluationConfig(Config):
                 raise ConfigError(f"policy {name!r}: unknown fleet policy (allowed: {allowed})")
         if len(set(self.policies)) != len(self.policies):
             raise ConfigError(f"policies = {list(self.policies)}: names must not repeat")
+        policy_names(self.policies)  # two models of one file name: refused
 
     @property
     def command(self) -> str:
@@ -369,7 +372,7 @@ def run_fleet_evaluation(
     env_kwargs = {k: v for k, v in to_mapping(config.env).items() if k != "device"}
     env = MultiSearchEnv(config.scenario, config.devices, config.n_targets, **env_kwargs)
     # every team is built (and a bad model refused) before any episode runs
-    teams = {name: load_team(name, env) for name in config.policies}
+    teams = {short_name(name): load_team(name, env) for name in config.policies}
     seeds = [config.seed + k for k in range(config.episodes)]
     outcomes = {}
     for name, team in teams.items():

@@ -8,14 +8,16 @@ code. Its predictions are ``PPO.load``'s, bit for bit.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 from baselines import Policy, make_policy
 from baselines.base import search_setup
+from subsearch_env.config import ConfigError
 from subsearch_env.envs import SubSearchVectorEnv
 
-__all__ = ["PPO_PREFIX", "load_policy", "load_team", "short_name"]
+__all__ = ["PPO_PREFIX", "load_policy", "load_team", "policy_names", "short_name"]
 
 PPO_PREFIX = "ppo:"
 
@@ -46,9 +48,26 @@ def load_team(name: str, env: Any) -> dict[str, Policy]:
 
 
 def short_name(policy: str) -> str:
-    """A policy's name for plots and tables: a model by its file name (``ppo: model.zip``)."""
-    kind, _, model = policy.partition(":")
-    return f"{kind}: {Path(model).name}" if model else policy
+    """A policy's name in every report (JSON keys, tables, plots): the spec as given, a model's
+    path reduced to its file name (``ppo:runs/a/model.zip`` -> ``ppo:model.zip``)."""
+    if not policy.startswith(PPO_PREFIX):
+        return policy
+    return PPO_PREFIX + Path(policy[len(PPO_PREFIX) :].strip()).name
+
+
+def policy_names(policies: Sequence[str]) -> dict[str, str]:
+    """Each spec's :func:`short_name`; ConfigError where two specs would share one."""
+    names: dict[str, str] = {}
+    for spec in policies:
+        name = short_name(spec)
+        twin = next((other for other, n in names.items() if n == name), None)
+        if twin is not None:
+            raise ConfigError(
+                f"policies {twin!r} and {spec!r}: both would be reported as {name!r}; "
+                "give the models different file names"
+            )
+        names[spec] = name
+    return names
 
 
 def _load_ppo(

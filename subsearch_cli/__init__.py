@@ -17,7 +17,7 @@ from subsearch_env import sensitivity_cli
 from subsearch_env.config import ConfigError
 from subsearch_env.search import devices_cli
 
-from . import demo, drift, evaluate, train
+from . import benchmark, demo, drift, evaluate, train
 from .args import positive_int, writable_dir
 
 __all__ = ["build_parser", "main", "positive_int", "writable_dir"]
@@ -30,6 +30,7 @@ COMMANDS: dict[str, tuple[ModuleType, str]] = {
         evaluate,
         "score policies on common episodes: time-to-find, P(t), Stone's bound",
     ),
+    "benchmark": (benchmark, "rank policies over a frozen suite of scenarios: the leaderboard"),
     "train": (train, "train a PPO search policy (stable-baselines3) from a YAML config"),
     "sensitivity": (
         sensitivity_cli,

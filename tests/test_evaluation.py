@@ -139,7 +139,7 @@ def test_ppo_model_runs_and_bad_models_are_refused(tmp_path: Path) -> None:
     model_path = tmp_path / "model.zip"
     PPO("MlpPolicy", env, n_steps=8, batch_size=8, policy_kwargs={"net_arch": [8]}).save(model_path)
     result = evaluate(f"ppo:{model_path}", episodes=2, **FAST)
-    assert result.report["policies"][f"ppo:{model_path}"]["episodes"] == 2
+    assert result.report["policies"][f"ppo:{model_path.name}"]["episodes"] == 2
 
     vector_env = SubSearchVectorEnv(1, cloud_particles=2000)
     with pytest.raises(FileNotFoundError, match="no such model file"):
@@ -251,7 +251,7 @@ def test_fleet_shared_ppo_model_runs_and_bad_models_are_refused(tmp_path: Path) 
     )
     name = f"ppo:{model_path}"
     result = evaluate_fleet(name, devices=FLEET, episodes=2, **FAST)
-    assert result.report["policies"][name]["episodes"] == 2
+    assert result.report["policies"]["ppo:model.zip"]["episodes"] == 2
     # a model of a three-device fleet sees more teammates than this one has
     with pytest.raises(ValueError, match="incompatible with this env"):
         evaluate_fleet(name, devices="rov,auv,sonar", episodes=1, **FAST)
@@ -264,7 +264,7 @@ def test_shipped_fleet_model_drives_its_fleet() -> None:
     model = Path(__file__).resolve().parents[1] / "agents" / "models" / "ppo_multi_fleet.zip"
     name = f"ppo:{model}"
     result = evaluate_fleet(name, devices="rov,auv,sonar", n_targets=2, episodes=2, **FAST)
-    assert result.report["policies"][name]["episodes"] == 2
+    assert result.report["policies"][f"ppo:{model.name}"]["episodes"] == 2
 
 
 @pytest.mark.parametrize(
@@ -338,7 +338,7 @@ def test_a_cell_action_model_drives_any_grid_through_its_observation(tmp_path: P
     commands, _ = policy.predict(coarse.reset(seed=0)[0], deterministic=True)
     assert commands.shape == (2, 2) and np.isfinite(commands).all()
     result = evaluate(f"ppo:{model_path}", episodes=2, **FAST)
-    assert result.report["policies"][f"ppo:{model_path}"]["episodes"] == 2
+    assert result.report["policies"][f"ppo:{model_path.name}"]["episodes"] == 2
 
 
 def _all_found_s(env, team, episodes: int, seed: int) -> np.ndarray:

@@ -1,0 +1,446 @@
+"""The benchmark: every policy on every scenario of a frozen suite, in worker processes.
+
+``benchmark(suite="test", policies="circular,greedy,ppo:model.zip", episodes=20, out=DIR)``
+runs, for each entry of the suite (:mod:`subsearch_env.envs.suites`), each policy on the same
+episodes, seeded ``suite.episode_seed + k`` (k < episodes: the same targets and detection
+draws for every policy, common random numbers, through :func:`.runner.run_episodes`), and
+Stone's bound on the entry's restricted mean; :mod:`.leaderboard` turns them into the
+leaderboard's statistics and files.
+
+- A single-device entry is one :class:`~subsearch_env.envs.SubSearchVectorEnv` of its device
+  (its episodes stepped together); its restricted time is min(time to find, T), T the device's
+  horizon, and its bound Stone's (:func:`.evaluation.stone_reference`).
+- A fleet entry is a :class:`~subsearch_env.envs.multi_env.MultiSearchEnv` of its devices and
+  lost submersibles, as ``subsearch evaluate --devices`` runs it; its restricted time is
+  min(time to find every submersible, T), T the latest device's horizon. Its bound (no tight
+  one is known for a fleet): before the first find every look is a miss, so a deterministic
+  fleet's looks up to t are one fixed plan; the chance that they have found some one of the K
+  targets by t is at most the sum over targets and devices of each device's chance of finding
+  that target alone, and the targets' pooled prior gives P_all(t) <= P_first(t) <=
+  min(1, K sum_a P*_a(t)), P*_a Stone's bound of device a on the pooled prior. Its integral
+  over [0, T] (right end of each minute: P* only grows, so the sum stays a lower bound) bounds
+  the restricted mean. It is loose (by up to K times the fleet's size early on): a fleet's
+  ratio to it compares policies scenario by scenario, not with an optimum.
+
+The reference of the paired statistics is ``greedy`` (fleets: ``circular_rings``, no fleet
+greedy exists); it is run, first, whether or not the policies name it, as ``subsearch
+evaluate`` runs the circular search. Policy names follow :func:`.policies.short_name`.
+
+Scenarios run in a pool of ``workers`` spawned processes (one task per scenario, each worker on
+one torch and one numba thread), gathered in suite order: the results do not depend on the
+number of workers. Every policy is checked in this process before any scenario runs (a
+baseline's name, a model against the suite's spaces), and again by each worker on its env.
+"""
+
+from __future__ import annotations
+
+import os
+import shlex
+import signal
+import subprocess
+import time
+from collections.abc import Sequence
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from dataclasses import dataclass
+from multiprocessing import get_context
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from tqdm.auto import tqdm
+
+from baselines import BASELINES
+from baselines.base import search_setup
+from subsearch_env.config import Config, ConfigError, bounded
+from subsearch_env.envs import EnvConfig
+from subsearch_env.envs.instances import Instance
+from subsearch_env.envs.suites import Suite, SuiteEntry, load_suite
+from subsearch_env.resources import check_threads
+
+from .leaderboard import LEADERBOARD_FILES, SCHEMA, ScenarioRun, scenario_entry, suite_statistics
+from .leaderboard import write_leaderboard as _write
+from .policies import PPO_PREFIX, load_policy, load_team, policy_names
+
+__all__ = [
+    "BenchmarkConfig",
+    "BenchmarkResult",
+    "LEADERBOARD_FILES",
+    "benchmark",
+    "code_version",
+    "fleet_bound_s",
+    "reference_of",
+    "run_benchmark",
+    "usable_cores",
+]
+
+MAX_BATCH = 128  # episodes of a single-device entry stepped together
+FLEET_BOUND_STEP_S = 60.0
+
+
+def usable_cores() -> int:
+    """The cores this process may run on (its affinity), the default number of workers."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not Linux
+        return os.cpu_count() or 1
+
+
+def reference_of(fleet: bool) -> str:
+    """The policy the paired statistics compare against (module docstring)."""
+    return "circular_rings" if fleet else "greedy"
+
+
+@dataclass(frozen=True)
+class BenchmarkConfig(Config):
+    """What ``subsearch benchmark`` runs: policies on a suite's scenarios."""
+
+    suite: str  # a shipped suite's name or a suite file's path
+    policies: tuple[str, ...]
+    episodes: int = bounded(20, ge=1)  # per scenario and policy
+    workers: int = bounded(default_factory=usable_cores, ge=1)  # processes
+    cloud_particles: int = bounded(20000, ge=100)
+    bootstrap_resamples: int = bounded(2000, ge=100)
+
+    def validate(self) -> None:
+        check_threads("workers", self.workers)
+        if not self.policies:
+            raise ConfigError("policies: must name at least one policy")
+        for name in self.policies:
+            if name.startswith(PPO_PREFIX) and not name[len(PPO_PREFIX) :].strip():
+                raise ConfigError(f"policy {name!r}: give the model's path, ppo:PATH")
+        if len(set(self.policies)) != len(self.policies):
+            raise ConfigError(f"policies = {list(self.policies)}: names must not repeat")
+        policy_names(self.policies)  # two models of one file name: refused
+
+    def run_order(self, fleet: bool) -> tuple[str, ...]:
+        """The policies to run: the reference first, then the others as given."""
+        reference = reference_of(fleet)
+        return (reference, *(p for p in self.policies if p != reference))
+
+    @property
+    def command(self) -> str:
+        """The ``subsearch benchmark`` command line that reproduces these results."""
+        words = ["subsearch", "benchmark", "--suite", self.suite]
+        words += ["--policy", ",".join(self.policies), "--episodes", str(self.episodes)]
+        words += ["--cloud-particles", str(self.cloud_particles)]
+        return shlex.join(words + ["--bootstrap", str(self.bootstrap_resamples)])
+
+
+def _check_names(policies: Sequence[str], fleet: bool) -> None:
+    from baselines.multi import MULTI_BASELINES
+
+    known = MULTI_BASELINES if fleet else BASELINES
+    kind = "fleet policy" if fleet else "policy"
+    for name in policies:
+        if not name.startswith(PPO_PREFIX) and name not in known:
+            allowed = f"{', '.join(known)} or {PPO_PREFIX}PATH"
+            raise ConfigError(f"policy {name!r}: unknown {kind} (allowed: {allowed})")
+
+
+# --- one scenario: what a worker runs ---------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class _Task:
+    index: int
+    entry: SuiteEntry
+    policies: tuple[str, ...]  # specs, the reference first
+    seeds: tuple[int, ...]
+    cloud_particles: int
+
+
+def _make_env(instance: Instance, episodes: int, cloud_particles: int) -> Any:
+    env = instance.env
+    if env.fleet:
+        from subsearch_env.envs.multi_env import MultiSearchEnv
+
+        return MultiSearchEnv(
+            instance.scenario, env.devices, env.n_targets, cloud_particles=cloud_particles
+        )
+    from subsearch_env.envs import SubSearchVectorEnv
+
+    width = min(episodes, MAX_BATCH)
+    return SubSearchVectorEnv(
+        width, instance.scenario, device=env.device, cloud_particles=cloud_particles
+    )
+
+
+def fleet_bound_s(env: Any) -> float:
+    """The fleet's lower bound on the restricted mean time to find every target, seconds
+    (module docstring); its horizon the latest device's."""
+    from .evaluation import stone_reference
+
+    engine = env.engine
+    setups = [search_setup(engine, agent=a) for a in range(engine.n_agents)]
+    horizon_s = max(s.horizon_s for s in setups)
+    ends_s = np.append(np.arange(FLEET_BOUND_STEP_S, horizon_s, FLEET_BOUND_STEP_S), horizon_s)
+    pos = sum(stone_reference(s, ends_s).pos for s in setups)
+    chance = np.minimum(engine.n_targets * pos, 1.0)  # at each step's right end
+    return float(np.sum(np.diff(ends_s, prepend=0.0) * (1.0 - chance)))
+
+
+def _restricted_h(outcome: Any, horizon_s: float, fleet: bool) -> np.ndarray:
+    times_s = outcome.all_found_s if fleet else np.where(outcome.found, outcome.time_s, np.inf)
+    return np.minimum(times_s, horizon_s) / 3600.0
+
+
+def _run_task(task: _Task) -> tuple[int, ScenarioRun]:
+    """One scenario: its env, its bound and every policy's episodes (a worker's task)."""
+    from subsearch_env.envs.generator import scenario_bank
+    from subsearch_env.ocean import build_ocean
+
+    from .evaluation import stone_reference
+    from .runner import run_episodes
+
+    instance = task.entry.instance
+    fleet = instance.env.fleet
+    timing: dict[str, Any] = {}
+    started = time.perf_counter()
+    build_ocean(instance.scenario)  # cached: the env and the drift reuse it
+    timing["ocean"] = time.perf_counter() - started
+    if not fleet or instance.env.n_targets == 1:  # a convoy's cloud is drawn by the env
+        scenario_bank(instance.scenario, task.cloud_particles, EnvConfig().cloud_seed)
+    timing["cloud"] = time.perf_counter() - started - timing["ocean"]
+    mark = time.perf_counter()
+    env = _make_env(instance, len(task.seeds), task.cloud_particles)
+    timing["env"] = time.perf_counter() - mark
+    mark = time.perf_counter()
+    if fleet:
+        engine = env.engine
+        horizon_s = max(search_setup(engine, agent=a).horizon_s for a in range(engine.n_agents))
+        bound_s = fleet_bound_s(env)
+    else:
+        setup = search_setup(env)
+        horizon_s = setup.horizon_s
+        bound_s = stone_reference(setup, np.array([0.0, horizon_s])).mean_time_lower_bound_s
+    timing["bound"] = time.perf_counter() - mark
+    mark = time.perf_counter()
+    load = load_team if fleet else load_policy
+    names = policy_names(task.policies)
+    loaded = {names[spec]: load(spec, env) for spec in task.policies}
+    timing["load"] = time.perf_counter() - mark
+    restricted, found, episodes_s = {}, {}, {}
+    for name, policy in loaded.items():
+        outcome = run_episodes(env, policy, task.seeds)
+        restricted[name] = _restricted_h(outcome, horizon_s, fleet)
+        found[name] = np.isfinite(outcome.all_found_s) if fleet else outcome.found.copy()
+        episodes_s[name] = outcome.wall_s
+    timing["episodes"] = episodes_s
+    entry = task.entry
+    run = ScenarioRun(entry.id, entry.sea, bound_s / 3600.0, restricted, found, timing)
+    return task.index, run
+
+
+def _init_worker(torch_threads: bool) -> None:
+    """One numba and one torch thread a worker; Ctrl-C is the parent's to handle."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    import numba
+
+    numba.set_num_threads(1)
+    if torch_threads:
+        import torch
+
+        torch.set_num_threads(1)
+
+
+def _run_pool(tasks: list[_Task], workers: int, bar: tqdm, torch_threads: bool) -> list[Any]:
+    """Every task's result, in the tasks' order, from ``workers`` spawned processes."""
+    results: list[Any] = [None] * len(tasks)
+    pool = ProcessPoolExecutor(
+        workers, mp_context=get_context("spawn"), initializer=_init_worker,
+        initargs=(torch_threads,),
+    )  # fmt: skip
+    try:
+        pending: set[Future] = {pool.submit(_run_task, task) for task in tasks}
+        while pending:
+            done, pending = wait(pending, return_when=FIRST_COMPLETED)
+            for future in done:
+                index, run = future.result()
+                results[index] = run
+                bar.update(1)
+    except BaseException:
+        # Ctrl-C, or a scenario's error: no worker may outlive this call (the pool's own
+        # shutdown would wait for the scenarios under way)
+        processes = list(getattr(pool, "_processes", {}).values())
+        pool.shutdown(wait=False, cancel_futures=True)
+        for process in processes:
+            process.terminate()
+        for process in processes:
+            process.join()
+        raise
+    pool.shutdown()
+    return results
+
+
+def _run_here(tasks: list[_Task], bar: tqdm, torch_threads: bool) -> list[Any]:
+    """One worker: the tasks in this process, on one numba (and torch) thread meanwhile."""
+    import numba
+
+    threads = numba.get_num_threads()
+    numba.set_num_threads(1)
+    torch_before = None
+    if torch_threads:
+        import torch
+
+        torch_before = torch.get_num_threads()
+        torch.set_num_threads(1)
+    try:
+        results = []
+        for task in tasks:
+            results.append(_run_task(task)[1])
+            bar.update(1)
+        return results
+    finally:
+        numba.set_num_threads(threads)
+        if torch_before is not None:
+            torch.set_num_threads(torch_before)
+
+
+# --- the parent: check, dispatch, gather ------------------------------------------------------
+
+
+def _check_models(suite: Suite, specs: Sequence[str]) -> None:
+    """Load each model against the suite's spaces (one env of each fleet size, few particles)
+    before any scenario runs: a wrong file fails now, in one line."""
+    models = [spec for spec in specs if spec.startswith(PPO_PREFIX)]
+    if not models:
+        return
+    for spec in models:
+        path = Path(spec[len(PPO_PREFIX) :].strip())
+        if not path.is_file():
+            raise FileNotFoundError(f"policy {spec!r}: no such model file {str(path)!r}")
+    by_size = {len(e.instance.env.devices): e for e in suite.entries}  # 0: single device
+    for entry in by_size.values():
+        env = _make_env(entry.instance, 1, 500)
+        load = load_team if suite.fleet else load_policy
+        for spec in models:
+            try:
+                load(spec, env)
+            except ValueError as exc:
+                raise ConfigError(f"{exc} (on suite entry {entry.id})") from None
+
+
+def code_version() -> str:
+    """``git describe`` of the checkout this code runs from, else the package's version."""
+    root = Path(__file__).resolve().parents[1]
+    try:
+        described = subprocess.run(
+            ["git", "describe", "--always", "--dirty", "--tags"],
+            cwd=root, capture_output=True, text=True, timeout=10, check=True,
+        )  # fmt: skip
+        return described.stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        from importlib.metadata import PackageNotFoundError, version
+
+        try:
+            return version("subsearch-env")
+        except PackageNotFoundError:
+            return "unknown"
+
+
+@dataclass(frozen=True, eq=False)
+class BenchmarkResult:
+    """Every scenario's runs and the report written as leaderboard.json."""
+
+    config: BenchmarkConfig
+    suite: Suite
+    runs: list[ScenarioRun]
+    report: dict[str, Any]
+
+    def write(self, out: str | Path) -> list[Path]:
+        """Write :data:`LEADERBOARD_FILES` into ``out``; returns their paths."""
+        return _write(self.report, out)
+
+
+def run_benchmark(
+    config: BenchmarkConfig, out: str | Path | None = None, progress: bool = True
+) -> BenchmarkResult:
+    """Run ``config``'s policies on its suite; write the leaderboard into ``out`` if given."""
+    from .reports import prepare_output_dir
+
+    started = time.perf_counter()
+    suite = load_suite(config.suite)
+    order = config.run_order(suite.fleet)
+    _check_names(order, suite.fleet)
+    if out is not None:
+        prepare_output_dir(out)  # fail before the episodes, not after them
+    _check_models(suite, order)
+    seeds = tuple(suite.episode_seed + k for k in range(config.episodes))
+    tasks = [
+        _Task(i, entry, order, seeds, config.cloud_particles)
+        for i, entry in enumerate(suite.entries)
+    ]
+    torch_threads = any(spec.startswith(PPO_PREFIX) for spec in order)
+    workers = min(config.workers, len(tasks))
+    with tqdm(total=len(tasks), desc=suite.name, unit="scenario", disable=not progress) as bar:
+        if workers == 1:
+            runs = _run_here(tasks, bar, torch_threads)
+        else:
+            runs = _run_pool(tasks, workers, bar, torch_threads)
+    reference = reference_of(suite.fleet)
+    names = list(runs[0].restricted_h)
+    statistics = suite_statistics(
+        {name: np.stack([r.restricted_h[name] for r in runs]) for name in names},
+        {name: np.stack([r.found[name] for r in runs]) for name in names},
+        [r.bound_h for r in runs],
+        reference,
+        config.bootstrap_resamples,
+        suite.episode_seed,
+    )
+    report = {
+        "schema": SCHEMA,
+        "suite": suite.name,
+        "suite_version": suite.version,
+        "suite_sha256": suite.sha256,
+        "fleet": suite.fleet,
+        "episodes_per_scenario": config.episodes,
+        "episode_seeds": [seeds[0], seeds[-1]],
+        "cloud_particles": config.cloud_particles,
+        "reference": reference,
+        "code_version": code_version(),
+        "command": config.command,
+        "scenarios": [scenario_entry(r) for r in runs],
+        "policies": statistics,
+        "wall_s": round(time.perf_counter() - started, 2),
+        "workers": workers,
+        "timing_s": _timing_totals(runs),
+    }
+    result = BenchmarkResult(config, suite, runs, report)
+    if out is not None:
+        result.write(out)
+    return result
+
+
+def _timing_totals(runs: list[ScenarioRun]) -> dict[str, Any]:
+    """Seconds by part summed over the scenarios (a worker's time, not the wall's)."""
+    parts = ("ocean", "cloud", "env", "bound", "load")
+    totals: dict[str, Any] = {p: round(sum(r.timing_s[p] for r in runs), 2) for p in parts}
+    totals["episodes"] = {
+        name: round(sum(r.timing_s["episodes"][name] for r in runs), 2)
+        for name in runs[0].timing_s["episodes"]
+    }
+    return totals
+
+
+def benchmark(
+    policies: str | Sequence[str],
+    *,
+    suite: str | Path = "test",
+    episodes: int = 20,
+    out: str | Path | None = None,
+    workers: int | None = None,
+    cloud_particles: int = 20000,
+    bootstrap_resamples: int = 2000,
+    progress: bool = True,
+) -> BenchmarkResult:
+    """The Python face of ``subsearch benchmark``: policies as "a,b" or a list of specs."""
+    names = policies.split(",") if isinstance(policies, str) else list(policies)
+    config = BenchmarkConfig(
+        suite=str(suite),
+        policies=tuple(name.strip() for name in names if name.strip()),
+        episodes=episodes,
+        workers=usable_cores() if workers is None else workers,
+        cloud_particles=cloud_particles,
+        bootstrap_resamples=bootstrap_resamples,
+    )
+    return run_benchmark(config, out, progress)
