@@ -97,6 +97,37 @@ def test_bad_input_is_refused_clearly(vector_env: SubSearchVectorEnv) -> None:
         make_policy("circular", vector_env).predict(np.zeros((2, 5), dtype=np.float32))
 
 
+def test_greedy_heads_for_the_dense_formulas_best_cell(inject_cloud) -> None:
+    """Greedy's branch and bound picks, bit for bit, the cell the dense formula's argmax over
+    the whole fine-grid belief picks: on a wide grid, and on maps full of ties."""
+    rng = np.random.default_rng(5)
+    inject_cloud(rng.normal(0.0, 4000.0, (2000, 2)) + [3000.0, -2000.0])
+    env = SubSearchVectorEnv(8, **FAST)
+    setup = search_setup(env)
+    greedy = make_policy("greedy", env)
+    speed, reach = setup.device.cruise_speed_mps, setup.device.sensor.reach_m
+    sweep_s = setup.grid.cell_area_m2 / (setup.device.sensor.sweep_width_m * speed)
+    centre_x, centre_y = setup.grid.centres()
+    obs, _ = env.reset(seed=0)
+    for _ in range(12):
+        xy, _ = setup.decode(obs)
+        uniform, empty = obs.copy(), obs.copy()
+        uniform[:, setup.layout.coarse] = 1.0
+        empty[:, setup.layout.coarse], empty[:, setup.layout.window] = 0.0, 0.0
+        for o in (obs, uniform, empty):
+            d = np.hypot(
+                centre_x[None, :, None] - xy[:, 0, None, None],
+                centre_y[None, None, :] - xy[:, 1, None, None],
+            )
+            rate = np.where(d > reach, greedy.belief(xy, o), 0.0) / (d / speed + sweep_s)
+            flat = rate.reshape(len(o), -1)
+            i, j = np.unravel_index(flat.argmax(axis=1), rate.shape[1:])
+            dense = np.column_stack([centre_x[i], centre_y[j]])
+            dense[flat.max(axis=1) <= 0.0] = setup.most_probable_xy
+            assert np.array_equal(greedy.aim(xy, o), dense)
+        obs = env.step(greedy.predict(obs)[0])[0]
+
+
 def test_search_circle_is_the_farthest_pair() -> None:
     points = np.array([[0.0, 0.0], [4.0, 0.0], [4.0, 3.0], [1.0, 1.0], [0.0, 3.0]])
     centre, d_max = search_circle(points)
