@@ -38,6 +38,7 @@ import os
 import shlex
 import signal
 import subprocess
+import threading
 import time
 from collections.abc import Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
@@ -232,8 +233,17 @@ def _run_task(task: _Task) -> tuple[int, ScenarioRun]:
 
 
 def _init_worker(torch_threads: bool) -> None:
-    """One numba and one torch thread a worker; Ctrl-C is the parent's to handle."""
+    """One numba and one torch thread a worker; Ctrl-C is the parent's to handle, and a
+    worker whose parent is gone (killed outright) exits instead of running on alone."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    parent = os.getppid()
+
+    def orphaned() -> None:
+        while os.getppid() == parent:
+            time.sleep(1.0)
+        os._exit(1)
+
+    threading.Thread(target=orphaned, daemon=True).start()
     import numba
 
     numba.set_num_threads(1)
@@ -250,6 +260,7 @@ def _run_pool(tasks: list[_Task], workers: int, bar: tqdm, torch_threads: bool) 
         workers, mp_context=get_context("spawn"), initializer=_init_worker,
         initargs=(torch_threads,),
     )  # fmt: skip
+    terminate = _terminate_as_exit()
     try:
         pending: set[Future] = {pool.submit(_run_task, task) for task in tasks}
         while pending:
@@ -268,8 +279,25 @@ def _run_pool(tasks: list[_Task], workers: int, bar: tqdm, torch_threads: bool) 
         for process in processes:
             process.join()
         raise
+    finally:
+        if terminate is not None:
+            signal.signal(signal.SIGTERM, terminate)
     pool.shutdown()
     return results
+
+
+def _terminate_as_exit() -> Any:
+    """SIGTERM raises SystemExit in this process meanwhile, so the pool's workers are ended as
+    on Ctrl-C; returns the handler to restore (None off the main thread, where none is set)."""
+    if threading.current_thread() is not threading.main_thread():
+        return None
+    if signal.getsignal(signal.SIGTERM) is None:  # a handler from outside Python: left alone
+        return None
+
+    def leave(signum: int, frame: Any) -> None:
+        raise SystemExit(128 + signum)
+
+    return signal.signal(signal.SIGTERM, leave)
 
 
 def _run_here(tasks: list[_Task], bar: tqdm, torch_threads: bool) -> list[Any]:

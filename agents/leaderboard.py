@@ -187,6 +187,7 @@ def plot_ratios(report: dict[str, Any], path: Path) -> None:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import FuncFormatter
 
     names = _ordered(report)
     shown = [d[np.isfinite(d)] for d in (_ratios(report, name) for name in names)]
@@ -198,6 +199,9 @@ def plot_ratios(report: dict[str, Any], path: Path) -> None:
             ax.plot(column + jitter.uniform(-0.18, 0.18, d.size), d, ".", ms=3, alpha=0.5)
         ax.axhline(1.0, color="k", ls="--", lw=1)
         ax.set_yscale("log")
+        plain = FuncFormatter(lambda value, _: f"{value:g}")
+        ax.yaxis.set_major_formatter(plain)
+        ax.yaxis.set_minor_formatter(plain)
     else:
         ax.text(0.5, 0.5, "no bound for these scenarios", ha="center", transform=ax.transAxes)
     ax.set_xticks(range(1, len(names) + 1), names, rotation=20, ha="right")

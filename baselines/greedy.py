@@ -18,8 +18,8 @@ left out: they are in view now, and a definite-range sensor looks at a cell once
 for the best cell; after a miss there the belief has moved on, and so does the device.
 
 The best cell is found without building the fine-grid belief (a wide cloud's grid holds 10^5
-cells, and building it was most of a step's time): outside the window a block's cells all hold
-one value, so none of them can be worth more than that value over the time to the block's
+cells; building it would be most of a decision's time): outside the window a block's cells all
+hold one value, so none of them can be worth more than that value over the time to the block's
 nearest point. Blocks are visited best bound first and the search stops at the first bound
 below the best cell found; every cell that could beat it, or tie with it, is evaluated exactly
 as the dense formula would, ties going to the first cell in row-major order (``np.argmax``'s).

@@ -81,6 +81,9 @@ def run(args: argparse.Namespace) -> int:
     except (ConfigError, ValueError, OSError) as exc:
         print(f"subsearch benchmark: error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:  # the workers are ended by then (agents.benchmark)
+        print("subsearch benchmark: interrupted; no leaderboard written", file=sys.stderr)
+        return 130
     print(Path(args.out, "leaderboard.md").read_text(), end="")
     print(f"wrote {', '.join(str(Path(args.out, name)) for name in LEADERBOARD_FILES)}")
     print(f"wall time {result.report['wall_s']:.0f} s")

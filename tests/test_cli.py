@@ -86,8 +86,9 @@ def test_no_import_cycle(package: str) -> None:
 def test_every_command_is_registered_and_bad_input_is_one_line(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    assert list(COMMANDS) == ["drift", "devices", "evaluate", "train", "sensitivity", "demo"]
-    assert "{drift,devices,evaluate,train,sensitivity,demo}" in build_parser().format_usage()
+    commands = ["drift", "devices", "evaluate", "benchmark", "train", "sensitivity", "demo"]
+    assert list(COMMANDS) == commands
+    assert "{" + ",".join(commands) + "}" in build_parser().format_usage()
     missing = tmp_path / "none.yaml"
     assert main(["drift", "--scenario", str(missing), "--out", str(tmp_path / "out")]) == 2
     err = capsys.readouterr().err
