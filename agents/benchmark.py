@@ -26,24 +26,21 @@ The reference of the paired statistics is ``greedy`` (fleets: ``circular_rings``
 greedy exists); it is run, first, whether or not the policies name it, as ``subsearch
 evaluate`` runs the circular search. Policy names follow :func:`.policies.short_name`.
 
-Scenarios run in a pool of ``workers`` spawned processes (one task per scenario, each worker on
-one torch and one numba thread), gathered in suite order: the results do not depend on the
-number of workers. Every policy is checked in this process before any scenario runs (a
-baseline's name, a model against the suite's spaces), and again by each worker on its env.
+Scenarios run in ``workers`` spawned processes (:func:`.pool.map_in_order`: one task per
+scenario, each worker on one torch and one numba thread), gathered in suite order: the results
+do not depend on the number of workers. Every policy is checked in this process before any
+scenario runs (a baseline's name, a model against the suite's spaces), and again by each
+worker on its env.
 """
 
 from __future__ import annotations
 
 import os
 import shlex
-import signal
 import subprocess
-import threading
 import time
 from collections.abc import Sequence
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass
-from multiprocessing import get_context
 from pathlib import Path
 from typing import Any
 
@@ -61,6 +58,7 @@ from subsearch_env.resources import check_threads
 from .leaderboard import LEADERBOARD_FILES, SCHEMA, ScenarioRun, scenario_entry, suite_statistics
 from .leaderboard import write_leaderboard as _write
 from .policies import PPO_PREFIX, load_policy, load_team, policy_names
+from .pool import map_in_order
 
 __all__ = [
     "BenchmarkConfig",
@@ -143,7 +141,6 @@ def _check_names(policies: Sequence[str], fleet: bool) -> None:
 
 @dataclass(frozen=True)
 class _Task:
-    index: int
     entry: SuiteEntry
     policies: tuple[str, ...]  # specs, the reference first
     seeds: tuple[int, ...]
@@ -185,7 +182,7 @@ def _restricted_h(outcome: Any, horizon_s: float, fleet: bool) -> np.ndarray:
     return np.minimum(times_s, horizon_s) / 3600.0
 
 
-def _run_task(task: _Task) -> tuple[int, ScenarioRun]:
+def _run_task(task: _Task) -> ScenarioRun:
     """One scenario: its env, its bound and every policy's episodes (a worker's task)."""
     from subsearch_env.envs.generator import scenario_bank
     from subsearch_env.ocean import build_ocean
@@ -228,100 +225,7 @@ def _run_task(task: _Task) -> tuple[int, ScenarioRun]:
         episodes_s[name] = outcome.wall_s
     timing["episodes"] = episodes_s
     entry = task.entry
-    run = ScenarioRun(entry.id, entry.sea, bound_s / 3600.0, restricted, found, timing)
-    return task.index, run
-
-
-def _init_worker(torch_threads: bool) -> None:
-    """One numba and one torch thread a worker; Ctrl-C is the parent's to handle, and a
-    worker whose parent is gone (killed outright) exits instead of running on alone."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    parent = os.getppid()
-
-    def orphaned() -> None:
-        while os.getppid() == parent:
-            time.sleep(1.0)
-        os._exit(1)
-
-    threading.Thread(target=orphaned, daemon=True).start()
-    import numba
-
-    numba.set_num_threads(1)
-    if torch_threads:
-        import torch
-
-        torch.set_num_threads(1)
-
-
-def _run_pool(tasks: list[_Task], workers: int, bar: tqdm, torch_threads: bool) -> list[Any]:
-    """Every task's result, in the tasks' order, from ``workers`` spawned processes."""
-    results: list[Any] = [None] * len(tasks)
-    pool = ProcessPoolExecutor(
-        workers, mp_context=get_context("spawn"), initializer=_init_worker,
-        initargs=(torch_threads,),
-    )  # fmt: skip
-    terminate = _terminate_as_exit()
-    try:
-        pending: set[Future] = {pool.submit(_run_task, task) for task in tasks}
-        while pending:
-            done, pending = wait(pending, return_when=FIRST_COMPLETED)
-            for future in done:
-                index, run = future.result()
-                results[index] = run
-                bar.update(1)
-    except BaseException:
-        # Ctrl-C, or a scenario's error: no worker may outlive this call (the pool's own
-        # shutdown would wait for the scenarios under way)
-        processes = list(getattr(pool, "_processes", {}).values())
-        pool.shutdown(wait=False, cancel_futures=True)
-        for process in processes:
-            process.terminate()
-        for process in processes:
-            process.join()
-        raise
-    finally:
-        if terminate is not None:
-            signal.signal(signal.SIGTERM, terminate)
-    pool.shutdown()
-    return results
-
-
-def _terminate_as_exit() -> Any:
-    """SIGTERM raises SystemExit in this process meanwhile, so the pool's workers are ended as
-    on Ctrl-C; returns the handler to restore (None off the main thread, where none is set)."""
-    if threading.current_thread() is not threading.main_thread():
-        return None
-    if signal.getsignal(signal.SIGTERM) is None:  # a handler from outside Python: left alone
-        return None
-
-    def leave(signum: int, frame: Any) -> None:
-        raise SystemExit(128 + signum)
-
-    return signal.signal(signal.SIGTERM, leave)
-
-
-def _run_here(tasks: list[_Task], bar: tqdm, torch_threads: bool) -> list[Any]:
-    """One worker: the tasks in this process, on one numba (and torch) thread meanwhile."""
-    import numba
-
-    threads = numba.get_num_threads()
-    numba.set_num_threads(1)
-    torch_before = None
-    if torch_threads:
-        import torch
-
-        torch_before = torch.get_num_threads()
-        torch.set_num_threads(1)
-    try:
-        results = []
-        for task in tasks:
-            results.append(_run_task(task)[1])
-            bar.update(1)
-        return results
-    finally:
-        numba.set_num_threads(threads)
-        if torch_before is not None:
-            torch.set_num_threads(torch_before)
+    return ScenarioRun(entry.id, entry.sea, bound_s / 3600.0, restricted, found, timing)
 
 
 # --- the parent: check, dispatch, gather ------------------------------------------------------
@@ -394,17 +298,11 @@ def run_benchmark(
         prepare_output_dir(out)  # fail before the episodes, not after them
     _check_models(suite, order)
     seeds = tuple(suite.episode_seed + k for k in range(config.episodes))
-    tasks = [
-        _Task(i, entry, order, seeds, config.cloud_particles)
-        for i, entry in enumerate(suite.entries)
-    ]
+    tasks = [_Task(entry, order, seeds, config.cloud_particles) for entry in suite.entries]
     torch_threads = any(spec.startswith(PPO_PREFIX) for spec in order)
     workers = min(config.workers, len(tasks))
     with tqdm(total=len(tasks), desc=suite.name, unit="scenario", disable=not progress) as bar:
-        if workers == 1:
-            runs = _run_here(tasks, bar, torch_threads)
-        else:
-            runs = _run_pool(tasks, workers, bar, torch_threads)
+        runs = map_in_order(_run_task, tasks, workers, bar, torch_threads)
     reference = reference_of(suite.fleet)
     names = list(runs[0].restricted_h)
     statistics = suite_statistics(
