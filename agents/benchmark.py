@@ -254,20 +254,22 @@ def _check_models(suite: Suite, specs: Sequence[str]) -> None:
 
 def code_version() -> str:
     """``git describe`` of the checkout this code runs from, else the package's version."""
-    root = Path(__file__).resolve().parents[1]
-    try:
-        described = subprocess.run(
-            ["git", "describe", "--always", "--dirty", "--tags"],
-            cwd=root, capture_output=True, text=True, timeout=10, check=True,
-        )  # fmt: skip
-        return described.stdout.strip()
-    except (OSError, subprocess.SubprocessError):
-        from importlib.metadata import PackageNotFoundError, version
+    from importlib.metadata import PackageNotFoundError, version
 
+    root = Path(__file__).resolve().parents[1]
+    if (root / ".git").exists():  # a checkout (an installed copy has no history of its own)
         try:
-            return version("subsearch-env")
-        except PackageNotFoundError:
-            return "unknown"
+            described = subprocess.run(
+                ["git", "describe", "--always", "--dirty", "--tags"],
+                cwd=root, capture_output=True, text=True, timeout=10, check=True,
+            )  # fmt: skip
+            return described.stdout.strip()
+        except (OSError, subprocess.SubprocessError):
+            pass  # no git to ask: the package's version
+    try:
+        return version("subsearch-env")
+    except PackageNotFoundError:
+        return "unknown"
 
 
 @dataclass(frozen=True, eq=False)
