@@ -54,6 +54,7 @@ class SearchSetup:
     deployment_s: float  # launch and descent: the mission clock when the device is on station
     horizon_s: float  # the latest an episode's clock can reach: endurance or life support
     decision_interval_s: float
+    sub_steps: int  # the legs a decision is flown in, each turning within the turn-rate limit
     half_extent_m: float  # the observation's unit of position
     block_x: NDArray[np.int64]  # (C + 1,) first fine row of each coarse block of the obs map
     block_y: NDArray[np.int64]  # (C + 1,) first fine column of each coarse block
@@ -169,6 +170,7 @@ def search_setup(env_or_engine: Any, agent: int | None = None) -> SearchSetup:
             deployment_s + device.endurance_s,
         ),
         decision_interval_s=engine.config.decision_interval_s,
+        sub_steps=engine.config.sub_steps,
         half_extent_m=engine.half_extent_m,
         block_x=engine.params.block_x.copy(),
         block_y=engine.params.block_y.copy(),

@@ -11,6 +11,7 @@ from .base import BaselinePolicy, SearchSetup, search_setup
 from .circular import CircularSearch
 from .greedy import GreedyBelief
 from .iamsar import ExpandingSquare, ParallelSweep, SectorSearch
+from .planner import RecedingHorizonPlanner
 from .random_walk import RandomWalk
 
 __all__ = ["BASELINES", "make_policy"]
@@ -22,6 +23,7 @@ BASELINES: dict[str, Callable[[SearchSetup, int], BaselinePolicy]] = {
     "sector": lambda setup, seed: SectorSearch(setup),
     "parallel_sweep": lambda setup, seed: ParallelSweep(setup),
     "greedy": lambda setup, seed: GreedyBelief(setup),
+    "planner": lambda setup, seed: RecedingHorizonPlanner(setup),
     "random": lambda setup, seed: RandomWalk(setup, seed),
 }
 
