@@ -43,7 +43,8 @@ the reference first: ``episodes``, ``found``, ``wall_s``, ``time_to_find_h`` (``
 ``median``, ``restricted_mean``), ``success_rate`` (``24h``, ``48h``, ``72h``),
 ``mean_cost_usd``, ``efficiency``, ``pt``, ``pt_ci95`` ([low, high]) and
 ``paired_vs_circular`` (``restricted_mean_time_h``, ``success_rate_72h``). Every statistic is
-``{"value": x, "ci95": [low, high]}``, null where it does not exist.
+``{"value": x, "ci95": [low, high]}``, null where it does not exist. A policy's key is its
+:func:`~.policies.short_name`: the spec as given, a model by its file name (``ppo:model.zip``).
 """
 
 from __future__ import annotations
@@ -65,7 +66,8 @@ from subsearch_env.config import Config, ConfigError, bounded, to_mapping
 from subsearch_env.envs import EnvConfig, SubSearchVectorEnv
 from subsearch_env.search.stone import StoneBound, stone_bound
 
-from .policies import PPO_PREFIX, load_policy, load_team, short_name
+from .cloud_file import cloud_env, given_cloud
+from .policies import PPO_PREFIX, load_policy, load_team, policy_names, short_name
 from .reports import (
     FLEET_OUTPUT_FILES,
     FLEET_SCHEMA,
@@ -122,6 +124,7 @@ class EvaluationConfig(Config):
     num_envs: int = bounded(128, ge=1, le=4096)  # episodes stepped together
     bootstrap_resamples: int = bounded(2000, ge=100)
     env: EnvConfig = field(default_factory=EnvConfig)
+    cloud: str | None = None  # a subsearch drift cloud.npz as the prior (.cloud_file)
 
     def validate(self) -> None:
         if not self.policies:
@@ -135,6 +138,7 @@ class EvaluationConfig(Config):
                 raise ConfigError(f"policy {name!r}: unknown policy (allowed: {allowed})")
         if len(set(self.policies)) != len(self.policies):
             raise ConfigError(f"policies = {list(self.policies)}: names must not repeat")
+        policy_names(self.policies)  # two models of one file name: refused
 
     @property
     def run_order(self) -> tuple[str, ...]:
@@ -148,6 +152,7 @@ class EvaluationConfig(Config):
             ["--policy", ",".join(self.policies), "--scenario", self.scenario],
             ["--device", self.env.device, "--episodes", self.episodes, "--seed", self.seed],
             ["--num-envs", self.num_envs, "--bootstrap", self.bootstrap_resamples],
+            ["--cloud", self.cloud] if self.cloud is not None else [],
             env=self.env,
         )
 
@@ -229,15 +234,16 @@ def run_evaluation(
     started = time.perf_counter()
     if out is not None:
         prepare_output_dir(out)  # fail before the episodes, not after them
-    env = SubSearchVectorEnv(
-        min(config.num_envs, config.episodes), config.scenario, **to_mapping(config.env)
-    )
+    with given_cloud(config.scenario, config.cloud, config.env):
+        env = SubSearchVectorEnv(
+            min(config.num_envs, config.episodes), config.scenario, **to_mapping(config.env)
+        )
     setup = search_setup(env)
     circular = CircularSearch(setup)
     # every policy is loaded (and a bad model refused) before any episode runs
     policies: dict[str, Policy] = {REFERENCE: circular}
     # a random policy's draws follow each episode's seed alone (the runner announces them)
-    policies.update((name, load_policy(name, env)) for name in config.run_order[1:])
+    policies.update((short_name(n), load_policy(n, env)) for n in config.run_order[1:])
     seeds = [config.seed + k for k in range(config.episodes)]
     outcomes = {}
     for name, policy in policies.items():
@@ -270,14 +276,18 @@ def evaluate(
     num_envs: int = 128,
     bootstrap_resamples: int = 2000,
     progress: bool = True,
+    cloud: str | Path | None = None,
     **env_config: Any,
 ) -> EvaluationResult:
     """The Python face of ``subsearch evaluate``: policies as "a,b" or a list of names.
 
     ``env_config`` holds :class:`~subsearch_env.envs.EnvConfig` fields (``device="auv"``,
-    ``cloud_particles=2000``, ...).
+    ``cloud_particles=2000``, ...). ``cloud``: a ``subsearch drift`` cloud.npz of the scenario,
+    its particles and seed the env's (:mod:`.cloud_file`).
     """
     names = policies.split(",") if isinstance(policies, str) else list(policies)
+    if cloud is not None:
+        env_config = cloud_env(cloud, env_config)
     config = EvaluationConfig(
         policies=tuple(name.strip() for name in names),
         scenario=str(scenario),
@@ -286,6 +296,7 @@ def evaluate(
         num_envs=num_envs,
         bootstrap_resamples=bootstrap_resamples,
         env=env_config,
+        cloud=None if cloud is None else str(cloud),
     )
     return run_evaluation(config, out, progress)
 
@@ -322,6 +333,7 @@ class FleetEvaluationConfig(Config):
                 raise ConfigError(f"policy {name!r}: unknown fleet policy (allowed: {allowed})")
         if len(set(self.policies)) != len(self.policies):
             raise ConfigError(f"policies = {list(self.policies)}: names must not repeat")
+        policy_names(self.policies)  # two models of one file name: refused
 
     @property
     def command(self) -> str:
@@ -369,7 +381,7 @@ def run_fleet_evaluation(
     env_kwargs = {k: v for k, v in to_mapping(config.env).items() if k != "device"}
     env = MultiSearchEnv(config.scenario, config.devices, config.n_targets, **env_kwargs)
     # every team is built (and a bad model refused) before any episode runs
-    teams = {name: load_team(name, env) for name in config.policies}
+    teams = {short_name(name): load_team(name, env) for name in config.policies}
     seeds = [config.seed + k for k in range(config.episodes)]
     outcomes = {}
     for name, team in teams.items():

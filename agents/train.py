@@ -38,6 +38,8 @@ import json
 import platform
 import subprocess
 import time
+import zipfile
+import zlib
 from collections.abc import Sequence
 from dataclasses import asdict
 from pathlib import Path
@@ -69,6 +71,7 @@ from .callbacks import (
     ProgressBar,
     StopOnSignal,
     latest_checkpoint,
+    read_history,
     save_atomic,
 )
 from .cells import CellActions, CellGeometry, CellPolicy
@@ -282,7 +285,7 @@ def _write_meta(out_dir: Path, segment: dict[str, Any], index: int | None = None
             "segments": [],
         }
     if index is None:
-        for killed in meta["segments"]:
+        for killed in meta.setdefault("segments", []):
             if isinstance(killed, dict) and killed.get("status") == "running":
                 killed["status"] = "interrupted"
                 killed.setdefault("to_steps", segment["from_steps"])
@@ -296,8 +299,14 @@ def _write_meta(out_dir: Path, segment: dict[str, Any], index: int | None = None
 
 def _check_checkpoint(path: Path, blob: bytes, config: TrainConfig) -> None:
     """Refuse a checkpoint whose architecture or step count does not fit the run's config
-    (read from its JSON, unpickling nothing)."""
+    (read from its JSON, unpickling nothing), or whose members do not match their CRC-32."""
     layout, p = model_layout(blob, str(path)), config.ppo
+    try:
+        damaged = zipfile.ZipFile(io.BytesIO(blob)).testzip()
+    except (zipfile.BadZipFile, zlib.error, EOFError, OSError, ValueError) as exc:
+        raise ConfigError(f"{path}: not a readable zip ({exc})") from None
+    if damaged is not None:
+        raise ConfigError(f"{path}: its {damaged} is damaged (CRC-32 mismatch); cannot resume")
     kwargs = layout.policy_kwargs
     activation = _ACTIVATIONS[p.activation].__name__
     for what, found, field, wanted in (
@@ -340,6 +349,7 @@ def _open_run(config: TrainConfig, out_dir: Path, resume: bool) -> tuple[Path, b
         _check_resumable(load_train_config(out_dir / "config.yaml"), config, out_dir)
         blob = verified_checkpoint(checkpoint, out_dir / "meta.json")
         _check_checkpoint(checkpoint, blob, config)
+        read_history(out_dir / "eval_history.json")  # a corrupt one: refused before any work
     elif checkpoint is not None or (out_dir / "model.zip").exists():
         raise ConfigError(
             f"{out_dir}: already holds a training run; resume it or choose another directory"

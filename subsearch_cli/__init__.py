@@ -1,4 +1,4 @@
-"""The ``subsearch`` command line: drift, devices, evaluate, train, sensitivity and demo.
+"""The ``subsearch`` command line: drift, devices, evaluate, train, sensitivity, demo, scenario.
 
 It sits above every layer it drives (the library ``subsearch_env``, ``baselines`` and
 ``agents``), none of which imports it. Each sub-command is a module with
@@ -17,7 +17,7 @@ from subsearch_env import sensitivity_cli
 from subsearch_env.config import ConfigError
 from subsearch_env.search import devices_cli
 
-from . import demo, drift, evaluate, train
+from . import benchmark, demo, drift, evaluate, scenario, train
 from .args import positive_int, writable_dir
 
 __all__ = ["build_parser", "main", "positive_int", "writable_dir"]
@@ -30,12 +30,14 @@ COMMANDS: dict[str, tuple[ModuleType, str]] = {
         evaluate,
         "score policies on common episodes: time-to-find, P(t), Stone's bound",
     ),
+    "benchmark": (benchmark, "rank policies over a frozen suite of scenarios: the leaderboard"),
     "train": (train, "train a PPO search policy (stable-baselines3) from a YAML config"),
     "sensitivity": (
         sensitivity_cli,
         "how the resting cloud moves as one parameter varies (paper §8)",
     ),
     "demo": (demo, "the main job on the built-in default scenario"),
+    "scenario": (scenario, "draw a problem instance (scenario + device or fleet) by seed"),
 }
 
 
@@ -53,6 +55,6 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return int(args.run(args))
-    except (ConfigError, FileNotFoundError) as exc:
+    except (ConfigError, OSError) as exc:  # a bad file, a full disk: one line, not a traceback
         print(f"subsearch {args.command}: error: {exc}", file=sys.stderr)
         return 2
