@@ -16,6 +16,8 @@ follower (:class:`~.waypoints.PatternPolicy`), through SB3's ``predict`` per age
   axis into strips, one per device, their widths in proportion to the sweep rates W v
   (W = p_d 2 h tan(theta), the sweep width); each device sweeps its strip with legs along the
   major axis, W apart, from the strip's corner nearest the host ship.
+- ``planner_partition``: the receding-horizon planner on each device's share of the cloud,
+  slabs across its major axis in proportion to the sweep rates (:mod:`.fleet_planner`).
 
 :func:`make_team` gives one policy per agent; ``agents.runner.run_episodes`` scores a team.
 """
@@ -23,7 +25,7 @@ follower (:class:`~.waypoints.PatternPolicy`), through SB3's ``predict`` per age
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
@@ -33,8 +35,9 @@ from subsearch_env.config import ConfigError
 from subsearch_env.envs.engine import SearchEngine
 from subsearch_env.envs.multi_env import MultiSearchEnv
 
-from .base import Policy, search_setup
+from .base import BaselinePolicy, Policy, search_setup
 from .circular import search_circle
+from .fleet_planner import planner_partition
 from .iamsar import COVERAGE
 from .waypoints import PatternPolicy, WaypointPath
 
@@ -53,7 +56,7 @@ class OwnObservation:
     """A single-device policy driven in the multi env: it is given the agent's own part of the
     observation (the teammates' positions, which come last, are cut off)."""
 
-    def __init__(self, policy: PatternPolicy) -> None:
+    def __init__(self, policy: BaselinePolicy) -> None:
         self.policy = policy
 
     def predict(
@@ -149,10 +152,11 @@ def _boustrophedon(low: NDArray, sides: NDArray, spacing: float) -> NDArray[np.f
     )
 
 
-# name -> the fleet's patterns, one per device in fleet order
-MULTI_BASELINES: dict[str, Callable[[SearchEngine], list[PatternPolicy]]] = {
+# name -> the fleet's policies, one per device in fleet order
+MULTI_BASELINES: dict[str, Callable[[SearchEngine], Sequence[BaselinePolicy]]] = {
     "circular_rings": circular_rings,
     "parallel_sweep_strips": parallel_sweep_strips,
+    "planner_partition": planner_partition,
 }
 
 
