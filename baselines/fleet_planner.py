@@ -123,11 +123,8 @@ def cloud_shares(
         orders = [arrive if near_low else arrive[::-1]]
     else:
         orders = list(itertools.permutations(range(a)))  # fleet order first
-    best_key, order, cuts = math.inf, orders[0], _cuts(fractions, n)
-    for o in orders:
-        key, o_cuts = place(o)
-        if key < best_key:  # ties keep the first
-            best_key, order, cuts = key, o, o_cuts
+    order = min(orders, key=lambda o: place(o)[0])  # ties keep the first
+    cuts = place(order)[1]
     shares: list[NDArray[np.intp]] = [np.empty(0, dtype=np.intp)] * a
     for k, d in enumerate(order):
         shares[d] = np.sort(ranked[cuts[k] : cuts[k + 1]])
