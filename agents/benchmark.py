@@ -57,7 +57,7 @@ from subsearch_env.resources import check_threads
 
 from .leaderboard import LEADERBOARD_FILES, SCHEMA, ScenarioRun, scenario_entry, suite_statistics
 from .leaderboard import write_leaderboard as _write
-from .policies import PPO_PREFIX, load_policy, load_team, policy_names
+from .policies import PPO_PREFIX, load_policy, load_team, policy_names, reads_traits
 from .pool import map_in_order
 
 __all__ = [
@@ -147,20 +147,28 @@ class _Task:
     cloud_particles: int
 
 
-def _make_env(instance: Instance, episodes: int, cloud_particles: int) -> Any:
+def _make_env(
+    instance: Instance, episodes: int, cloud_particles: int, traits: bool = False
+) -> Any:
+    """The entry's env: SubSearch-v0's vector env of its device, or the fleet env; with
+    ``traits`` (a model that reads them) SubSearch-v1's observation, teammates in fixed slots:
+    the same episodes, seed for seed."""
     env = instance.env
     if env.fleet:
         from subsearch_env.envs.multi_env import MultiSearchEnv
+        from subsearch_env.envs.types import FLEET_SLOTS
 
+        observation = {"device_traits": True, "teammate_slots": FLEET_SLOTS} if traits else {}
         return MultiSearchEnv(
-            instance.scenario, env.devices, env.n_targets, cloud_particles=cloud_particles
-        )
+            instance.scenario, env.devices, env.n_targets, cloud_particles=cloud_particles,
+            observation=observation,
+        )  # fmt: skip
     from subsearch_env.envs import SubSearchVectorEnv
+    from subsearch_env.envs.search_env import v1_config
 
     width = min(episodes, MAX_BATCH)
-    return SubSearchVectorEnv(
-        width, instance.scenario, device=env.device, cloud_particles=cloud_particles
-    )
+    config = {"device": env.device, "cloud_particles": cloud_particles}
+    return SubSearchVectorEnv(width, instance.scenario, **(v1_config(config) if traits else config))
 
 
 def fleet_bound_s(env: Any) -> float:
@@ -215,11 +223,16 @@ def _run_task(task: _Task) -> ScenarioRun:
     mark = time.perf_counter()
     load = load_team if fleet else load_policy
     names = policy_names(task.policies)
-    loaded = {names[spec]: load(spec, env) for spec in task.policies}
+    envs = {spec: env for spec in task.policies}
+    v1 = [spec for spec in task.policies if reads_traits(spec)]
+    if v1:
+        env_v1 = _make_env(instance, len(task.seeds), task.cloud_particles, traits=True)
+        envs.update(dict.fromkeys(v1, env_v1))
+    loaded = {names[spec]: (load(spec, envs[spec]), envs[spec]) for spec in task.policies}
     timing["load"] = time.perf_counter() - mark
     restricted, found, episodes_s = {}, {}, {}
-    for name, policy in loaded.items():
-        outcome = run_episodes(env, policy, task.seeds)
+    for name, (policy, policy_env) in loaded.items():
+        outcome = run_episodes(policy_env, policy, task.seeds)
         restricted[name] = _restricted_h(outcome, horizon_s, fleet)
         found[name] = np.isfinite(outcome.all_found_s) if fleet else outcome.found.copy()
         episodes_s[name] = outcome.wall_s
@@ -243,9 +256,9 @@ def _check_models(suite: Suite, specs: Sequence[str]) -> None:
             raise FileNotFoundError(f"policy {spec!r}: no such model file {str(path)!r}")
     by_size = {len(e.instance.env.devices): e for e in suite.entries}  # 0: single device
     for entry in by_size.values():
-        env = _make_env(entry.instance, 1, 500)
         load = load_team if suite.fleet else load_policy
         for spec in models:
+            env = _make_env(entry.instance, 1, 500, reads_traits(spec))
             try:
                 load(spec, env)
             except ValueError as exc:

@@ -38,6 +38,7 @@ from .model_files import record_checkpoint, sha256_hex
 from .runner import EpisodeOutcomes, agents_per_episode, episodes_per_batch, run_episodes
 
 __all__ = [
+    "checkpoint_steps",
     "Checkpointer",
     "EpisodeStats",
     "EvalResult",
@@ -335,7 +336,7 @@ class Checkpointer(BaseCallback):
         finally:
             self.model.num_timesteps = counted
         self._last = self.trained_steps
-        found = _checkpoints(self.directory)
+        found = checkpoint_steps(self.directory)
         for old in found[: -self.keep]:
             old[1].unlink()
         kept = [p.name for _, p in found[-self.keep :]]
@@ -392,11 +393,11 @@ class StopOnSignal(BaseCallback):
 
 def latest_checkpoint(directory: Path) -> Path | None:
     """The checkpoint with the most steps in ``directory``, or None."""
-    found = _checkpoints(directory)
+    found = checkpoint_steps(directory)
     return found[-1][1] if found else None
 
 
-def _checkpoints(directory: Path) -> list[tuple[int, Path]]:
+def checkpoint_steps(directory: Path) -> list[tuple[int, Path]]:
     """Checkpoints in ``directory`` by step count, oldest first."""
     if not directory.is_dir():
         return []

@@ -53,9 +53,31 @@ class CellGeometry:
             tuple(int(b) for b in setup.block_y),
         )  # fmt: skip
 
+    @classmethod
+    def stack(cls, geometries: list[CellGeometry]) -> CellGeometry:
+        """One geometry per row of a batch (every field an array over the rows), for a batch
+        whose rows search different grids; they must share the window and the blocks' count."""
+        shapes = {(g.window_cells, len(g.block_x), len(g.block_y)) for g in geometries}
+        if len(shapes) != 1:
+            raise ValueError(f"geometries: must share window and block counts, got {shapes}")
+        fields = {
+            name: np.array([getattr(g, name) for g in geometries])
+            for name in cls.__dataclass_fields__
+            if name != "window_cells"
+        }
+        return cls(window_cells=geometries[0].window_cells, **fields)
+
     @property
     def n_actions(self) -> int:
-        return self.window_cells**2 + (len(self.block_x) - 1) * (len(self.block_y) - 1)
+        return self.window_cells**2 + (self._blocks_x - 1) * (self._blocks_y - 1)
+
+    @property
+    def _blocks_x(self) -> int:
+        return np.shape(self.block_x)[-1]
+
+    @property
+    def _blocks_y(self) -> int:
+        return np.shape(self.block_y)[-1]
 
     def _window_corner(self, obs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The fine cell (i, j) of each device's window's first cell, as the kernel cuts it."""
@@ -70,15 +92,14 @@ class CellGeometry:
         """The centres (N, 2) of the chosen cells in the observation's frame."""
         actions = np.asarray(actions, dtype=np.int64).reshape(-1)
         w = self.window_cells
-        n_by = len(self.block_y) - 1
+        n_by = self._blocks_y - 1
         i0, j0 = self._window_corner(obs)
         fine_i = i0 + actions // w + 0.5
         fine_j = j0 + actions % w + 0.5
         block = np.maximum(actions - w * w, 0)
         bx, by = block // n_by, block % n_by
-        edges_x, edges_y = np.asarray(self.block_x), np.asarray(self.block_y)
-        block_i = 0.5 * (edges_x[bx] + edges_x[bx + 1])
-        block_j = 0.5 * (edges_y[by] + edges_y[by + 1])
+        block_i = 0.5 * (_edge(self.block_x, bx) + _edge(self.block_x, bx + 1))
+        block_j = 0.5 * (_edge(self.block_y, by) + _edge(self.block_y, by + 1))
         in_window = actions < w * w
         x = self.origin_x_m + self.cell_m * np.where(in_window, fine_i, block_i)
         y = self.origin_y_m + self.cell_m * np.where(in_window, fine_j, block_j)
@@ -95,10 +116,19 @@ class CellGeometry:
         i0, j0 = self._window_corner(obs)
         di, dj = i - i0, j - j0
         in_window = (di >= 0) & (di < w) & (dj >= 0) & (dj < w)
-        n_bx, n_by = len(self.block_x) - 1, len(self.block_y) - 1
-        bx = np.clip(np.searchsorted(self.block_x, i, side="right") - 1, 0, n_bx - 1)
-        by = np.clip(np.searchsorted(self.block_y, j, side="right") - 1, 0, n_by - 1)
+        n_by = self._blocks_y - 1
+        # the block holding each cell: the inner edges at or below it (clipped to the grid)
+        bx = (np.atleast_2d(self.block_x)[:, 1:-1] <= i[:, None]).sum(axis=1)
+        by = (np.atleast_2d(self.block_y)[:, 1:-1] <= j[:, None]).sum(axis=1)
         return np.where(in_window, di * w + dj, w * w + bx * n_by + by)
+
+
+def _edge(edges: Any, k: np.ndarray) -> np.ndarray:
+    """Edge k[n] of the block edges: one table for every row, or one table per row (stacked)."""
+    table = np.asarray(edges)
+    if table.ndim == 1:
+        return table[k]
+    return np.take_along_axis(table, k[:, None], axis=1)[:, 0]
 
 
 class CellActions(CommandActions):

@@ -36,6 +36,14 @@ DEFAULT_CONFIG = Path(str(resources.files("subsearch_env") / "configs" / "ppo_io
 class EnvSection(Config):
     """The environment: a scenario (shipped name or YAML path), the fleet and the env's config.
 
+    With ``generator`` (a generator YAML, e.g. ``configs/generator.yaml``, or ``shipped``)
+    the episodes come from the scenario generator's ``train`` instances instead of
+    ``scenario``: a pool of ``pool_size`` pre-drifted scenes, ``pool_refresh`` of them replaced
+    after every rollout (:mod:`agents.scene_pool`), each searched by its instance's own device
+    with SubSearch-v1's observation (the device's traits); cell actions only. ``fleet``: the
+    generator's fleet instances (1-3 devices for 1-3 targets; one policy shared by every
+    device, teammates in fixed slots so that one observation fits every fleet size).
+
     Without ``devices`` the env is SubSearch-v0, one device: ``config.device``. With
     ``devices`` (catalogue names, e.g. ``[rov, auv, sonar]``) it is multi_search_v0, searched
     by that fleet with one policy shared by every device, for ``n_targets`` submersibles lost
@@ -50,8 +58,28 @@ class EnvSection(Config):
     n_targets: int = bounded(1, ge=1)
     convoy: ConvoyConfig | None = None
     config: EnvConfig = field(default_factory=EnvConfig)
+    generator: str | None = None
+    fleet: bool = False
+    pool_size: int = bounded(256, ge=1)
+    pool_refresh: int = bounded(2, ge=0)
 
     def validate(self) -> None:
+        if self.fleet and self.generator is None:
+            raise ConfigError(
+                "fleet = True: draws the generator's fleet instances; needs generator set"
+            )
+        if self.generator is not None:
+            for name, default in (("scenario", "ionian"), ("devices", None)):
+                if getattr(self, name) != default:
+                    raise ConfigError(
+                        f"{name} = {getattr(self, name)!r}: the generator draws the scenario "
+                        "and the device; leave it out with generator set"
+                    )
+            if self.config.device != EnvConfig().device:
+                raise ConfigError(
+                    f"config.device = {self.config.device!r}: the generator draws the device; "
+                    "leave it out with generator set"
+                )
         if self.devices is None:
             if self.n_targets != 1 or self.convoy is not None:
                 field_name = "n_targets" if self.n_targets != 1 else "convoy"
@@ -72,7 +100,10 @@ class EnvSection(Config):
 
     @property
     def n_agents(self) -> int:
-        """Devices per episode: SB3 envs per episode of the vector env."""
+        """Devices per episode: SB3 envs per episode of the vector env (a generator's fleets:
+        at most 3, the shipped generator's largest)."""
+        if self.fleet:
+            return 3
         return 1 if self.devices is None else len(self.devices)
 
     def kwargs(self) -> dict[str, Any]:
@@ -92,7 +123,8 @@ class PPOSection(Config):
     :mod:`agents.train`), ``cell`` (it picks a cell of its observation's window or coarse
     map to head for, :mod:`agents.cells`; one device) or ``native`` (the env's own action
     space). ``pretrain_steps`` > 0
-    first clones the greedy belief search into the policy and value networks by DAgger:
+    first clones the ``teacher`` (the greedy belief search; on a generator run also the
+    receding-horizon ``planner``) into the policy and value networks by DAgger:
     ``pretrain_rounds`` rounds of that many decisions, each fitted in ``pretrain_epochs``
     passes over all rounds' data in minibatches of ``batch_size`` (waypoints, one device;
     :mod:`agents.pretrain`). ``policy``: an MLP on the
@@ -124,6 +156,7 @@ class PPOSection(Config):
     pretrain_steps: int = bounded(65_536, ge=0)
     pretrain_rounds: int = bounded(4, ge=1)
     pretrain_epochs: int = bounded(10, ge=1)
+    teacher: Literal["greedy", "planner"] = "greedy"
     seed: int = bounded(1_000_000, ge=0)
     device: Literal["cpu", "cuda", "auto"] = "cpu"
 
@@ -157,6 +190,9 @@ class RunSection(Config):
     eval_every_steps: int = bounded(500_000, ge=1)
     eval_episodes: int = bounded(256, ge=1)
     eval_seed: int = bounded(500_000, ge=0)
+    # the generator's runs are scored on a frozen suite's scenarios (agents.suite_eval)
+    val_suite: str = "val"
+    val_episodes: int = bounded(8, ge=1)
     # One thread each: on a shared 2-core machine two pools spin-waiting for each other
     # collapse under any other load (4,200 steps/s against 12,400 with one busy neighbour).
     torch_threads: int = bounded(1, ge=1)
@@ -183,6 +219,16 @@ class TrainConfig(Config):
                 f"ppo.pretrain_steps = {self.ppo.pretrain_steps}: cloning the greedy search "
                 "needs ppo.actions 'waypoint' or 'cell' and one device (no env.devices); "
                 "set it to 0"
+            )
+        if self.env.generator is not None and self.ppo.actions != "cell":
+            raise ConfigError(
+                f"ppo.actions = {self.ppo.actions!r}: a generator run takes cell actions (each "
+                "scene's own cells); set it to 'cell'"
+            )
+        if self.ppo.teacher != "greedy" and self.env.generator is None:
+            raise ConfigError(
+                f"ppo.teacher = {self.ppo.teacher!r}: the planner teaches a generator run "
+                "only (env.generator); set it to 'greedy'"
             )
         if self.ppo.actions == "cell" and self.env.devices is not None:
             raise ConfigError(
@@ -216,7 +262,10 @@ class TrainConfig(Config):
         """Memory of SB3's rollout buffer: per decision of each of n_envs x devices SB3 envs,
         the observation, the action and six scalars (reward, return, value, ...), float32."""
         obs = self.env.config.observation
-        obs_size = ObsLayout.of(obs.coarse_cells, obs.window_cells, self.env.n_agents).size
+        obs_size = ObsLayout.of(
+            obs.coarse_cells, obs.window_cells, self.env.n_agents, obs.device_traits,
+            obs.teammate_slots,
+        ).size  # fmt: skip
         per_decision = 4 * (obs_size + 2 + 6)
         return self.ppo.n_steps * self.ppo.n_envs * self.env.n_agents * per_decision
 

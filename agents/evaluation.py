@@ -64,10 +64,11 @@ from baselines import BASELINES, CircularSearch, Policy, SearchSetup, fit_logist
 from baselines.base import search_setup
 from subsearch_env.config import Config, ConfigError, bounded, to_mapping
 from subsearch_env.envs import EnvConfig, SubSearchVectorEnv
+from subsearch_env.envs.search_env import v1_config
 from subsearch_env.search.stone import StoneBound, stone_bound
 
 from .cloud_file import cloud_env, given_cloud
-from .policies import PPO_PREFIX, load_policy, load_team, policy_names, short_name
+from .policies import PPO_PREFIX, load_policy, load_team, policy_names, reads_traits, short_name
 from .reports import (
     FLEET_OUTPUT_FILES,
     FLEET_SCHEMA,
@@ -242,13 +243,24 @@ def run_evaluation(
     circular = CircularSearch(setup)
     # every policy is loaded (and a bad model refused) before any episode runs
     policies: dict[str, Policy] = {REFERENCE: circular}
-    # a random policy's draws follow each episode's seed alone (the runner announces them)
-    policies.update((short_name(n), load_policy(n, env)) for n in config.run_order[1:])
+    envs = {REFERENCE: env}
+    # a model reading the device's traits runs on SubSearch-v1, the same episodes seed for seed
+    v1 = [n for n in config.run_order[1:] if reads_traits(n)]
+    if v1:
+        with given_cloud(config.scenario, config.cloud, config.env):
+            env_v1 = SubSearchVectorEnv(
+                min(config.num_envs, config.episodes), config.scenario,
+                **v1_config(to_mapping(config.env)),
+            )  # fmt: skip
+    for n in config.run_order[1:]:
+        envs[short_name(n)] = env_v1 if n in v1 else env
+        # a random policy's draws follow each episode's seed alone (the runner announces them)
+        policies[short_name(n)] = load_policy(n, envs[short_name(n)])
     seeds = [config.seed + k for k in range(config.episodes)]
     outcomes = {}
     for name, policy in policies.items():
         with tqdm(total=config.episodes, desc=name, unit="ep", disable=not progress) as bar:
-            outcomes[name] = run_episodes(env, policy, seeds, bar)
+            outcomes[name] = run_episodes(envs[name], policy, seeds, bar)
     times_s = 3600.0 * TIME_GRID_H
     stone = stone_reference(setup, times_s)
     analytic_pt = circular.analytic_pt(times_s)

@@ -17,7 +17,14 @@ from baselines.base import search_setup
 from subsearch_env.config import ConfigError
 from subsearch_env.envs import SubSearchVectorEnv
 
-__all__ = ["PPO_PREFIX", "load_policy", "load_team", "policy_names", "short_name"]
+__all__ = [
+    "PPO_PREFIX",
+    "load_policy",
+    "load_team",
+    "policy_names",
+    "reads_traits",
+    "short_name",
+]
 
 PPO_PREFIX = "ppo:"
 
@@ -45,6 +52,36 @@ def load_team(name: str, env: Any) -> dict[str, Policy]:
     agent = env.possible_agents[0]
     model = _load_ppo(name, env.observation_space(agent), env.action_space(agent))
     return dict.fromkeys(env.possible_agents, model)
+
+
+def reads_traits(spec: str) -> bool:
+    """Whether the policy ``spec`` reads SubSearch-v1's observation (the device's traits; in
+    a fleet, teammates in :data:`~subsearch_env.envs.types.FLEET_SLOTS` slots): a model
+    ``ppo:PATH`` whose declared observation has that length (its zip's JSON is read, nothing
+    unpickled); a baseline reads either."""
+    if not spec.startswith(PPO_PREFIX):
+        return False
+    from subsearch_env.envs.types import FLEET_SLOTS, ObservationConfig, ObsLayout
+
+    from .model_files import model_layout
+
+    path = Path(spec[len(PPO_PREFIX) :].strip())
+    try:
+        blob = path.read_bytes()
+    except OSError as exc:
+        raise FileNotFoundError(
+            f"policy {spec!r}: cannot read {str(path)!r} ({exc.strerror})"
+        ) from None
+    layout = model_layout(blob, f"policy {spec!r}")
+    shape = layout.observation_space.get("_shape")
+    cells = layout.policy_kwargs.get("cells")
+    default = ObservationConfig()
+    coarse, window = default.coarse_cells, default.window_cells
+    if isinstance(cells, dict) and isinstance(cells.get("block_x"), list):
+        coarse, window = len(cells["block_x"]) - 1, int(cells["window_cells"])
+    single = ObsLayout.of(coarse, window, traits=True).size
+    fleet = ObsLayout.of(coarse, window, traits=True, teammate_slots=FLEET_SLOTS).size
+    return shape in ([single], [fleet])
 
 
 def short_name(policy: str) -> str:

@@ -24,7 +24,9 @@ of 256 held-out targets where greedy finds 91 %, against 88 % for the cell clone
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import torch
@@ -60,12 +62,13 @@ def policy_actions(model: PPO, obs: np.ndarray) -> np.ndarray:
 
 
 def greedy_demonstrations(
-    venv: CommandActions, n_decisions: int, gamma: float, driver: PPO | None = None
+    venv: CommandActions | Any, n_decisions: int, gamma: float, driver: PPO | None = None
 ) -> Demonstrations:
-    """Greedy's choices on ``venv`` (a SubSearch SB3 VecEnv wrapped in waypoint or cell
-    actions) for about ``n_decisions`` decisions in all (a whole number of steps of every
-    env), with greedy or, given, ``driver``'s deterministic policy choosing where to go."""
-    greedy = GreedyBelief(search_setup(venv))
+    """The teacher's choices on ``venv`` (a SubSearch SB3 VecEnv wrapped in waypoint or cell
+    actions: greedy; or a :class:`~agents.scene_pool.PoolVecEnv`: its slots' teachers) for
+    about ``n_decisions`` decisions in all (a whole number of steps of every env), with the
+    teacher or, given, ``driver``'s deterministic policy choosing where to go."""
+    teacher = _teacher(venv)
     n_envs = venv.num_envs
     n_steps = max(1, -(-n_decisions // n_envs))
     obs_size = venv.observation_space.shape[0]
@@ -78,7 +81,7 @@ def greedy_demonstrations(
     running = np.zeros(n_envs)
     finished: list[float] = []
     for t in range(n_steps):
-        chosen[t] = venv.action_toward(obs, greedy.aim(greedy.setup.decode(obs)[0], obs))
+        chosen[t] = teacher(obs)
         all_obs[t] = obs
         driven = chosen[t] if driver is None else policy_actions(driver, obs)
         obs, rewards[t], dones[t], _ = venv.step(driven)
@@ -96,6 +99,16 @@ def greedy_demonstrations(
         returns.reshape(-1).astype(np.float32),
         np.asarray(finished),
     )
+
+
+def _teacher(venv: Any) -> Callable[[np.ndarray], np.ndarray]:
+    """The teacher's choices at a batch of observations, in ``venv``'s own actions: the
+    env's own teachers where it has them (a pool of scenes, each slot its own), else greedy's
+    on the env's one scene."""
+    if hasattr(venv, "teacher_actions"):
+        return venv.teacher_actions
+    greedy = GreedyBelief(search_setup(venv))
+    return lambda obs: venv.action_toward(obs, greedy.aim(greedy.setup.decode(obs)[0], obs))
 
 
 def pool(rounds: list[Demonstrations]) -> Demonstrations:

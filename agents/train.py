@@ -70,6 +70,7 @@ from .callbacks import (
     HeldOutEval,
     ProgressBar,
     StopOnSignal,
+    checkpoint_steps,
     latest_checkpoint,
     read_history,
     save_atomic,
@@ -136,11 +137,25 @@ class WaypointPolicy(CommandPolicy):
         return waypoint_commands(obs, actions)
 
 
-def make_vec_env(env: EnvSection, n_envs: int, seed: int, actions: str = "native") -> VecEnv:
+def make_vec_env(
+    env: EnvSection, n_envs: int, seed: int, actions: str = "native", teacher: str = "greedy"
+) -> VecEnv:
     """The native SB3 VecEnv of ``n_envs`` episodes of ``env`` (episode i seeded ``seed + i``):
     SubSearch-v0's, or with ``env.devices`` the multi-device env's, taking the actions of
     ``actions`` (``ppo.actions``: the env's own, waypoints, or cells of one device's
-    observation)."""
+    observation); with ``env.generator`` a pool of the generator's scenes (cell actions; its
+    train instances from seed ``seed`` on, ``teacher`` the DAgger teacher of each)."""
+    if env.generator is not None:
+        from subsearch_env.envs.generator_config import load_generator
+
+        from .scene_pool import PoolVecEnv, ScenePool
+
+        name = "generator" if env.generator == "shipped" else env.generator
+        pool = ScenePool(
+            load_generator(name), env.config, env.pool_size, seed, env.pool_refresh,
+            teacher=teacher, fleet=env.fleet,
+        )  # fmt: skip
+        return PoolVecEnv(pool, n_envs, seed)
     if env.devices is None:
         venv: VecEnv = SubSearchVecEnvSB3(n_envs, env.scenario, seed, **env.kwargs())
     else:
@@ -380,7 +395,13 @@ def train(
     set_threads(config.train.torch_threads, config.train.env_threads)
 
     p, run = config.ppo, config.train
-    venv = make_vec_env(config.env, p.n_envs, p.seed, p.actions)
+    venv = make_vec_env(config.env, p.n_envs, p.seed + start_offset(out_dir), p.actions,
+                        p.teacher)  # fmt: skip
+    if (venv.num_envs * p.n_steps) % p.batch_size:  # a fleet pool's slots: its devices
+        raise ConfigError(
+            f"ppo.batch_size = {p.batch_size}: must divide the rollout's {venv.num_envs} slots "
+            f"x n_steps = {venv.num_envs * p.n_steps}"
+        )
     started = time.perf_counter()
     started_at = dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds")
     pretrained: dict[str, Any] = {}
@@ -403,19 +424,17 @@ def train(
         run.keep_checkpoints,
         out_dir / "meta.json",
     )
-    evaluation = HeldOutEval(
-        make_vec_env(config.env, run.eval_episodes, run.eval_seed),
-        run.eval_seed,
-        run.eval_every_steps,
-        out_dir / "eval_history.json",
-        out_dir / "best_model.zip",
-        bar,
-    )
+    evaluation = _evaluation(config, out_dir, bar)
     if pretrained:  # the cloned policy is the one to beat: best_model.zip until it is
         evaluation.init_callback(model)
         evaluation.evaluate()
     stop = StopOnSignal()
-    own = [c for c in (bar, EpisodeStats(), checkpointer, evaluation, stop) if c is not None]
+    refresh = PoolRefresh() if config.env.generator is not None else None
+    own = [
+        c
+        for c in (bar, EpisodeStats(), checkpointer, evaluation, refresh, stop)
+        if c is not None
+    ]
     segment: dict[str, Any] = {"started": started_at, "from_steps": start_steps}
     if pretrained:
         segment["pretrained"] = pretrained  # its wall time is in the segment's
@@ -451,6 +470,45 @@ def train(
         },
         index,
     )
+    venv.close()
     if interrupted:
         raise TrainingInterrupted(saved)
     return out_dir / "model.zip"
+
+
+class PoolRefresh(BaseCallback):
+    """After each rollout, a generator run's pool replaces its oldest scenes."""
+
+    def _on_step(self) -> bool:
+        return True
+
+    def _on_rollout_end(self) -> None:
+        self.training_env.refresh()
+
+
+def start_offset(out_dir: Path) -> int:
+    """The steps a resumed run has trained (its newest checkpoint's), 0 for a fresh run: a
+    generator run's pool starts from its instances past those (new scenes, new episodes)."""
+    found = checkpoint_steps(out_dir / "checkpoints")
+    return found[-1][0] if found else 0
+
+
+def _evaluation(config: TrainConfig, out_dir: Path, bar: ProgressBar | None) -> BaseCallback:
+    """The run's evaluation: a generator run's on the validation suite, else held-out seeds."""
+    run = config.train
+    if config.env.generator is not None:
+        from .suite_eval import SuiteEval, SuiteScenes
+
+        scenes = SuiteScenes(
+            run.val_suite, run.val_episodes, config.env.config.cloud_particles, traits=True
+        )
+        return SuiteEval(scenes, run.eval_every_steps, out_dir / "val_history.json",
+                         out_dir / "best_model.zip", bar)  # fmt: skip
+    return HeldOutEval(
+        make_vec_env(config.env, run.eval_episodes, run.eval_seed),
+        run.eval_seed,
+        run.eval_every_steps,
+        out_dir / "eval_history.json",
+        out_dir / "best_model.zip",
+        bar,
+    )

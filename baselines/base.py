@@ -174,7 +174,10 @@ def search_setup(env_or_engine: Any, agent: int | None = None) -> SearchSetup:
         half_extent_m=engine.half_extent_m,
         block_x=engine.params.block_x.copy(),
         block_y=engine.params.block_y.copy(),
-        layout=ObsLayout.of(engine.layout.coarse_cells, engine.layout.window_cells),
+        layout=ObsLayout.of(
+            engine.layout.coarse_cells, engine.layout.window_cells,
+            traits=engine.layout.has_traits,
+        ),  # fmt: skip
         variant_priors=variant_priors if len(variant_priors) > 1 else None,
     )
 

@@ -1,4 +1,4 @@
-"""Draw the frozen benchmark suites once: ``configs/suites/{val,test,test-fleet}.yaml``.
+"""Draw the frozen benchmark suites once: ``configs/suites/{val,test,test-fleet,val-fleet}.yaml``.
 
     PYTHONPATH=. python scripts/make_suites.py            # refuses to overwrite a suite
     PYTHONPATH=. python scripts/make_suites.py --out /tmp/suites
@@ -9,10 +9,11 @@ draw is a new version, never an edit. Each suite is drawn by the shipped generat
 
 - ``val``: 50 single-device instances picked from the first 200 seeds of 100,000..199,999;
 - ``test``: 100 single-device instances picked from the first 400 seeds of 200,000..299,999;
-- ``test-fleet``: 50 fleet instances picked from the first 240 seeds of 300,000..399,999.
+- ``test-fleet``: 50 fleet instances picked from the first 240 seeds of 300,000..399,999;
+- ``val-fleet``: 24 fleet instances picked from the first 120 seeds of 400,000..499,999.
 
-val is picked by the same rule as test, with half its quotas, so that choices made on val are
-made on the test suite's mix of cases.
+val (val-fleet) is picked by the same rule as test (test-fleet), with about half its quotas,
+so that choices made on val are made on the test suite's mix of cases.
 
 Tags (thresholds at the last known position, LKP):
 
@@ -84,6 +85,13 @@ PLANS = {
         50,
         {"neutral+deep": 3, "shallow": 4, "neutral": 5, "slope": 5, "long_contact": 6,
          "deep": 8, "devices-1": 5, "devices-2": 5, "devices-3": 5, "targets-2": 4, "targets-3": 4},
+    ),
+    "val-fleet": (
+        True,
+        120,
+        24,
+        {"neutral+deep": 1, "shallow": 2, "neutral": 2, "slope": 2, "long_contact": 3,
+         "deep": 4, "devices-1": 2, "devices-2": 2, "devices-3": 2, "targets-2": 2, "targets-3": 2},
     ),
 }  # fmt: skip
 

@@ -82,10 +82,22 @@ def run(args: argparse.Namespace) -> int:
             file=sys.stderr,
         )
         return EXIT_INTERRUPTED
+    elapsed_s = time.perf_counter() - started
+    if config.env.generator is not None:
+        history = json.loads((args.out / "val_history.json").read_text())
+        best = min(history, key=lambda h: h["geomean_ratio_to_bound"])
+        print(
+            f"trained to {history[-1]['timesteps']:,} steps in {elapsed_s:.0f} s: {model_path}\n"
+            f"best on the {config.train.val_suite} suite (step {best['timesteps']:,}): "
+            f"{best['geomean_ratio_to_bound']:.3f} x Stone's bound, restricted mean "
+            f"{best['mean_restricted_h']:.2f} h, found {best['found_fraction']:.1%}, in "
+            f"{args.out / 'best_model.zip'}"
+        )
+        return 0
     history = json.loads((args.out / "eval_history.json").read_text())
     best = max(history, key=lambda h: h["mean_return"])
     print(
-        f"trained to {history[-1]['timesteps']:,} steps in {time.perf_counter() - started:.0f} s:"
+        f"trained to {history[-1]['timesteps']:,} steps in {elapsed_s:.0f} s:"
         f" {model_path}\nbest held-out evaluation ({best['episodes']} episodes, step "
         f"{best['timesteps']:,}): mean time {best['mean_time_h']:.2f} h, found "
         f"{best['success_rate']:.1%}, in {args.out / 'best_model.zip'}"

@@ -35,6 +35,7 @@ from ..search.sensors import SensorKernel, point_pod
 from ..search.update import CHUNK, MAX_POD, cell_mass, update_grid_row, update_particle_row
 from .types import (
     POSITION_CLIP,
+    TRAIT_CLIP,
     Agent,
     Budget,
     Clock,
@@ -45,6 +46,7 @@ from .types import (
     KernelParams,
     Own,
     RewardPart,
+    Trait,
     array_specs,
 )
 
@@ -64,6 +66,7 @@ __all__ = [
 _NO_RUN, _RUN, _FIRST_RUN = range(3)  # a device's straight run not yet looked along
 _ON_HEADING_RAD = 1e-12  # a heading error below this is rounding, not a turn
 _N_OWN = len(Own)
+_N_TRAITS = len(Trait)
 
 
 def discrete_actions() -> np.ndarray:
@@ -424,6 +427,11 @@ def _observe_episode(
             for dj in range(c0, c1):
                 row[k + dj] = min(raster[e, ci + di, cj + dj] * cell_scale, 1.0)
         k = window_start + w * w
+        if p.traits:
+            _observe_traits(row, k, agent, a, clock[e, Clock.ELAPSED_S], horizon_s, cell_m,
+                            half_extent_m, p.interval_s)  # fmt: skip
+            k += _N_TRAITS
+        width = 3 if p.teammate_slots > 0 else 2  # slots add a flag: the teammate is there
         for m in range(n_agents):  # teammates, in agent order, skipping itself
             if m == a:
                 continue
@@ -431,7 +439,31 @@ def _observe_episode(
             ty = (device[e, m, Device.Y_M] - centre_y) / half_extent_m
             row[k] = min(max(tx, -POSITION_CLIP), POSITION_CLIP)
             row[k + 1] = min(max(ty, -POSITION_CLIP), POSITION_CLIP)
-            k += 2
+            if width == 3:
+                row[k + 2] = 1.0
+            k += width
+        for _ in range(n_agents - 1, p.teammate_slots):  # the empty slots
+            row[k : k + 3] = 0.0
+            k += 3
+
+
+@numba.njit(cache=True)
+def _observe_traits(
+    row: np.ndarray, k: int, agent: np.ndarray, a: int, elapsed_s: float, horizon_s: float,
+    cell_m: float, half_extent_m: float, interval_s: float,
+) -> None:  # fmt: skip
+    """Device a's :class:`~.types.Trait` columns, from row[k] on."""
+    speed_mps = agent[a, Agent.SPEED_MPS]
+    turn_rps = agent[a, Agent.TURN_RATE_RPS]
+    turn_m = speed_mps / turn_rps if turn_rps > 0.0 else TRAIT_CLIP * cell_m
+    left_s = max(0.0, min(horizon_s, agent[a, Agent.LEAVES_AT_S]) - elapsed_s)
+    values = (
+        speed_mps * interval_s / cell_m, agent[a, Agent.SWATH_WIDTH_M] / cell_m,
+        turn_m / cell_m, agent[a, Agent.SENSOR_PD], cell_m / half_extent_m,
+        left_s / 43200.0, min(elapsed_s / horizon_s, 1.0),
+    )  # fmt: skip
+    for t in range(_N_TRAITS):
+        row[k + t] = min(max(values[t], 0.0), TRAIT_CLIP)
 
 
 @numba.njit(cache=True)

@@ -172,8 +172,13 @@ class SearchEngine:
             subsamples=int(self.belief_config.subsamples),
             particles=bool(self.particles),
             index_split=int(self.belief_config.index_split),
+            traits=bool(obs_cfg.device_traits),
+            teammate_slots=int(obs_cfg.teammate_slots),
         )
-        self.layout = ObsLayout.of(obs_cfg.coarse_cells, obs_cfg.window_cells, self.n_agents)
+        self.layout = ObsLayout.of(
+            obs_cfg.coarse_cells, obs_cfg.window_cells, self.n_agents, obs_cfg.device_traits,
+            obs_cfg.teammate_slots,
+        )  # fmt: skip
         p = self.params
         sizes = {
             "E": self.n_episodes, "A": self.n_agents, "K": self.n_targets,

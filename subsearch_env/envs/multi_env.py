@@ -104,7 +104,12 @@ class MultiSearchEnv(Rendered, ParallelEnv):
     Per agent ``Box`` of 7 + C^2 + w^2 + 2 (A - 1) float32: its own SubSearch-v0 observation
     (position, heading, speed, its time left, the team's probability of success; the coarse
     map of the shared belief and the window around itself), then its teammates' positions in
-    fleet order (grid half-extents from the grid's centre, clipped to [-20, 20]).
+    fleet order (grid half-extents from the grid's centre, clipped to [-20, 20]). With
+    ``observation.device_traits`` each agent also sees its own device's traits and the clock
+    (SubSearch-v1's :class:`~subsearch_env.envs.types.Trait` columns, before the teammates);
+    with ``observation.teammate_slots`` = k the teammates fill k slots of (x, y, 1) in fleet
+    order, empty slots (0, 0, 0): 7 + C^2 + w^2 (+ 7) + 3 k values for every fleet of up to
+    k + 1 devices, so that one policy can drive fleets of any size.
 
     ## Rewards
     The team's: each step costs its duration in hours plus ``cost_weight_per_kusd`` times the

@@ -8,19 +8,36 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from ..config import from_mapping
+from ..config import from_mapping, to_mapping
 from ..scenario import Scenario
 from .engine import SearchEngine
 from .inputs import as_seed, check_actions
 from .render import Rendered
 from .types import XY_M, EnvConfig
 
-__all__ = ["SubSearchEnv", "make_config"]
+__all__ = ["SubSearchEnv", "make_config", "make_v1", "v1_config"]
 
 
 def make_config(**kwargs: Any) -> EnvConfig:
     """An EnvConfig from keyword arguments (nested sections as dicts), validated."""
     return from_mapping(EnvConfig, kwargs)
+
+
+def v1_config(config: dict[str, Any]) -> dict[str, Any]:
+    """SubSearch-v1's keyword arguments: v0's, with ``observation.device_traits`` on unless
+    they set it (an ``observation`` section given without it keeps the traits)."""
+    observation = config.get("observation")
+    if observation is None:
+        observation = {}
+    elif not isinstance(observation, dict):
+        observation = to_mapping(observation)
+    return {**config, "observation": {"device_traits": True, **observation}}
+
+
+def make_v1(scenario: Scenario | str | Path = "ionian", **config: Any) -> SubSearchEnv:
+    """``gymnasium.make("SubSearch-v1")``: SubSearch-v0 whose observation carries the device's
+    traits and the clock (the env's docstring, Version History)."""
+    return SubSearchEnv(scenario, **v1_config(config))
 
 
 class SubSearchEnv(Rendered, gym.Env):
@@ -62,6 +79,20 @@ class SubSearchEnv(Rendered, gym.Env):
     maps are each block's (cell's, scaled to a block) mass over the densest block's. Nothing
     about the true position.
 
+    SubSearch-v1 (``observation.device_traits``) adds, after the window, the device's traits
+    and the clock (:class:`~subsearch_env.envs.types.Trait`, ``layout.traits``; D = 239 by
+    default), so that one policy can drive every device in every sea:
+
+    | index (after the window) | observation                                | min | max |
+    |--------------------------|--------------------------------------------|-----|-----|
+    | 0 (``Trait.STEP_CELLS``) | cruise speed x decision interval, in cells | 0   | 64  |
+    | 1 (``SWATH_CELLS``)      | sensor swath width, in cells               | 0   | 64  |
+    | 2 (``TURN_CELLS``)       | tightest turning radius, in cells          | 0   | 64  |
+    | 3 (``DETECTION``)        | the sensor's probability of detection      | 0   | 1   |
+    | 4 (``CELL_SCALE``)       | a cell's side, in half-extents             | 0   | 1   |
+    | 5 (``HOURS_LEFT``)       | the device's time left, in units of 12 h   | 0   | 64  |
+    | 6 (``CLOCK``)            | mission clock over life support's end      | 0   | 1   |
+
     ## Rewards
     Each step costs its duration in hours plus ``cost_weight_per_kusd`` times the device's
     TOPSIS-derived operating cost in k$ (the deployment, launch and descent at the ship, is
@@ -91,6 +122,9 @@ class SubSearchEnv(Rendered, gym.Env):
     true position.
 
     ## Version History
+    * v1: the device's traits and the clock in the observation (``gymnasium.make(
+      "SubSearch-v1")``, or ``observation.device_traits=True``); dynamics, rewards and
+      episodes are v0's, seed for seed.
     * v0: initial release.
     """
 

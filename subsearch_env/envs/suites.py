@@ -41,7 +41,7 @@ __all__ = [
     "suite_path",
 ]
 
-SUITES = ("val", "test", "test-fleet")  # the frozen suites shipped with the package
+SUITES = ("val", "test", "test-fleet", "val-fleet")  # the frozen suites shipped with the package
 TRAIN_SEEDS_FROM = 1_000_000  # the train suite: generator seeds from here up
 # The generator seeds each frozen suite was drawn from (scripts/make_suites.py): disjoint,
 # and all below the train seeds.
@@ -49,6 +49,7 @@ SUITE_SEEDS = {
     "val": range(100_000, 200_000),
     "test": range(200_000, 300_000),
     "test-fleet": range(300_000, 400_000),
+    "val-fleet": range(400_000, 500_000),
 }
 _SUITE_KEYS = {"suite", "version", "fleet", "episode_seed", "description", "entries"}
 _ENTRY_KEYS = {"id", "seed", "tags", "scenario", "env"}

@@ -40,11 +40,14 @@ __all__ = [
     "EnvConfig",
     "EnvParams",
     "EnvState",
+    "FLEET_SLOTS",
     "Grid",
     "KernelParams",
     "ObsLayout",
     "ObservationConfig",
     "Own",
+    "TRAIT_CLIP",
+    "Trait",
     "RewardConfig",
     "RewardPart",
     "XY_M",
@@ -53,6 +56,8 @@ __all__ = [
 ]
 
 POSITION_CLIP = 20.0  # observed positions, in grid half-extents: room for the transit
+TRAIT_CLIP = 64.0  # observed device traits, in belief cells or hours / 12
+FLEET_SLOTS = 2  # the generalist fleet's teammate slots (observation.teammate_slots): fleets <= 3
 
 
 @dataclass(frozen=True)
@@ -72,10 +77,17 @@ class RewardConfig(Config):
 
 @dataclass(frozen=True)
 class ObservationConfig(Config):
-    """A coarse map of the whole belief and a window of it around the device."""
+    """A coarse map of the whole belief and a window of it around the device; with
+    ``device_traits`` (SubSearch-v1) also the device's characteristics and the clock
+    (:class:`Trait`), which one policy for every device and sea needs; in a fleet, the
+    teammates' positions (``teammate_slots``)."""
 
     coarse_cells: int = bounded(12, ge=2, le=64)
     window_cells: int = bounded(9, ge=1, le=63)
+    device_traits: bool = False
+    # 0: every teammate's (x, y) in fleet order (the observation's length grows with the
+    # fleet); k > 0: k slots of (x, y, present), the same length for fleets of up to k + 1
+    teammate_slots: int = bounded(0, ge=0, le=8)
 
     def validate(self) -> None:
         if self.window_cells % 2 == 0:
@@ -247,6 +259,8 @@ class KernelParams(NamedTuple):
     subsamples: int
     particles: bool  # belief kind
     index_split: int  # particle belief: index cells per cell axis
+    traits: bool  # the observation carries the device's traits (SubSearch-v1)
+    teammate_slots: int  # 0: teammates (x, y) each; k: k slots of (x, y, present)
 
 
 def array_specs(table: type) -> dict[str, ArraySpec]:
@@ -284,27 +298,58 @@ class Own(IntEnum):
     POS = 6  # the team's probability of success so far
 
 
+class Trait(IntEnum):
+    """A device's traits and the clock (SubSearch-v1): what sets one sea and device apart
+    from another, in the units the maps are read in (the belief grid's cells)."""
+
+    STEP_CELLS = 0  # cruise speed x decision interval: one decision's run, in cells
+    SWATH_CELLS = 1  # the sensor's swath width, in cells
+    TURN_CELLS = 2  # the tightest turning radius (cruise speed / turn rate), in cells
+    DETECTION = 3  # the sensor's probability of detection within its reach
+    CELL_SCALE = 4  # a cell's side in half-extents: the scale of the window against Own.X/Y
+    HOURS_LEFT = 5  # the device's time left (endurance or life support), in units of 12 h
+    CLOCK = 6  # the mission clock over its limit (life support after the loss)
+
+
 class ObsLayout(NamedTuple):
     """Where each part of a device's observation lies: ``obs[..., layout.coarse]``."""
 
     own: slice  # (len(Own),) the device's own features, Own columns
     coarse: slice  # (C * C,) the coarse map of the whole belief, row-major, in [0, 1]
     window: slice  # (w * w,) the belief's fine cells around the device, row-major, in [0, 1]
-    teammates: slice  # (2 (A - 1),) teammates' positions (x, y) in fleet order, as Own.X/Y
+    traits: slice  # (len(Trait),) or (0,): the device's traits, Trait columns (SubSearch-v1)
+    # (2 (A - 1),) teammates' positions (x, y) in fleet order, as Own.X/Y; with k teammate
+    # slots (3 k,): (x, y, 1) per teammate in fleet order, then (0, 0, 0) per empty slot
+    teammates: slice
     coarse_cells: int  # C
     window_cells: int  # w
     size: int  # D
+    slotted: bool = False  # the teammates in fixed slots of (x, y, present)
 
     @classmethod
-    def of(cls, coarse_cells: int, window_cells: int, n_agents: int = 1) -> ObsLayout:
+    def of(
+        cls, coarse_cells: int, window_cells: int, n_agents: int = 1, traits: bool = False,
+        teammate_slots: int = 0,
+    ) -> ObsLayout:  # fmt: skip
+        if teammate_slots and n_agents - 1 > teammate_slots:
+            raise ConfigError(
+                f"observation.teammate_slots = {teammate_slots}: a fleet of {n_agents} devices "
+                f"needs at least {n_agents - 1}"
+            )
         own = len(Own)
         window = own + coarse_cells * coarse_cells
-        teammates = window + window_cells * window_cells
-        size = teammates + 2 * (n_agents - 1)
+        trait_start = window + window_cells * window_cells
+        teammates = trait_start + (len(Trait) if traits else 0)
+        size = teammates + (3 * teammate_slots if teammate_slots else 2 * (n_agents - 1))
         return cls(
-            slice(0, own), slice(own, window), slice(window, teammates), slice(teammates, size),
-            coarse_cells, window_cells, size,
+            slice(0, own), slice(own, window), slice(window, trait_start),
+            slice(trait_start, teammates), slice(teammates, size), coarse_cells, window_cells,
+            size, teammate_slots > 0,
         )  # fmt: skip
+
+    @property
+    def has_traits(self) -> bool:
+        return self.traits.stop > self.traits.start
 
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
         """(low, high) float32 of every entry: maps in [0, 1], positions clipped."""
@@ -314,4 +359,7 @@ class ObsLayout(NamedTuple):
             low[position], high[position] = -POSITION_CLIP, POSITION_CLIP
         low[Own.SIN_HEADING], low[Own.COS_HEADING] = -1.0, -1.0
         low[self.teammates], high[self.teammates] = -POSITION_CLIP, POSITION_CLIP
+        high[self.traits] = TRAIT_CLIP
+        if self.slotted:  # (x, y, present) per slot: the flag in [0, 1]
+            low[self.teammates][2::3], high[self.teammates][2::3] = 0.0, 1.0
         return low, high

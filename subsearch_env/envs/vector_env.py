@@ -17,9 +17,9 @@ from gymnasium.vector.utils import batch_space
 from ..scenario import Scenario
 from .engine import SearchEngine
 from .inputs import as_seed, check_actions
-from .search_env import make_config
+from .search_env import make_config, v1_config
 
-__all__ = ["SubSearchVectorEnv"]
+__all__ = ["SubSearchVectorEnv", "make_vector_v1"]
 
 
 def _one_device(actions: np.ndarray) -> np.ndarray:
@@ -97,3 +97,10 @@ class SubSearchVectorEnv(VectorEnv):
             obs = s.obs[:, 0].copy()
         self._needs_reset = terminated | truncated
         return obs, reward, terminated, truncated, engine.info()
+
+
+def make_vector_v1(
+    num_envs: int = 1, scenario: Scenario | str | Path = "ionian", **config: Any
+) -> SubSearchVectorEnv:
+    """``gymnasium.make_vec("SubSearch-v1", num_envs, vectorization_mode="vector_entry_point")``."""
+    return SubSearchVectorEnv(num_envs, scenario, **v1_config(config))
