@@ -9,7 +9,7 @@ leaderboard's statistics and files.
 
 - A single-device entry is one :class:`~subsearch_env.envs.SubSearchVectorEnv` of its device
   (its episodes stepped together); its restricted time is min(time to find, T), T the device's
-  horizon, and its bound Stone's (:func:`.evaluation.stone_reference`).
+  horizon, and its bound Stone's (:func:`.bounds.stone_reference`).
 - A fleet entry is a :class:`~subsearch_env.envs.multi_env.MultiSearchEnv` of its devices and
   lost submersibles, as ``subsearch evaluate --devices`` runs it; its restricted time is
   min(time to find every submersible, T), T the latest device's horizon. Its bound (no tight
@@ -55,7 +55,15 @@ from subsearch_env.envs.instances import Instance
 from subsearch_env.envs.suites import Suite, SuiteEntry, load_suite
 from subsearch_env.resources import check_threads
 
-from .leaderboard import LEADERBOARD_FILES, SCHEMA, ScenarioRun, scenario_entry, suite_statistics
+from .bounds import fleet_bound_s, stone_reference
+from .leaderboard import (
+    LEADERBOARD_FILES,
+    SCHEMA,
+    ScenarioRun,
+    scenario_entry,
+    suite_statistics,
+    worse_scenarios,
+)
 from .leaderboard import write_leaderboard as _write
 from .policies import PPO_PREFIX, load_policy, load_team, policy_names, reads_traits
 from .pool import map_in_order
@@ -73,7 +81,6 @@ __all__ = [
 ]
 
 MAX_BATCH = 128  # episodes of a single-device entry stepped together
-FLEET_BOUND_STEP_S = 60.0
 
 
 def usable_cores() -> int:
@@ -171,20 +178,6 @@ def _make_env(
     return SubSearchVectorEnv(width, instance.scenario, **(v1_config(config) if traits else config))
 
 
-def fleet_bound_s(env: Any) -> float:
-    """The fleet's lower bound on the restricted mean time to find every target, seconds
-    (module docstring); its horizon the latest device's."""
-    from .evaluation import stone_reference
-
-    engine = env.engine
-    setups = [search_setup(engine, agent=a) for a in range(engine.n_agents)]
-    horizon_s = max(s.horizon_s for s in setups)
-    ends_s = np.append(np.arange(FLEET_BOUND_STEP_S, horizon_s, FLEET_BOUND_STEP_S), horizon_s)
-    pos = sum(stone_reference(s, ends_s).pos for s in setups)
-    chance = np.minimum(engine.n_targets * pos, 1.0)  # at each step's right end
-    return float(np.sum(np.diff(ends_s, prepend=0.0) * (1.0 - chance)))
-
-
 def _restricted_h(outcome: Any, horizon_s: float, fleet: bool) -> np.ndarray:
     times_s = outcome.all_found_s if fleet else np.where(outcome.found, outcome.time_s, np.inf)
     return np.minimum(times_s, horizon_s) / 3600.0
@@ -195,7 +188,6 @@ def _run_task(task: _Task) -> ScenarioRun:
     from subsearch_env.envs.generator import scenario_bank
     from subsearch_env.ocean import build_ocean
 
-    from .evaluation import stone_reference
     from .runner import run_episodes
 
     instance = task.entry.instance
@@ -328,6 +320,14 @@ def run_benchmark(
         config.bootstrap_resamples,
         suite.episode_seed,
     )
+    if "circular" in names:  # the issue's floor: no scenario clearly slower than the paper's
+        worse = worse_scenarios(
+            {name: np.stack([r.restricted_h[name] for r in runs]) for name in names},
+            [r.id for r in runs], "circular", 0.99, config.bootstrap_resamples,
+            suite.episode_seed,
+        )  # fmt: skip
+        for name in names:
+            statistics[name]["worse_than_circular_99"] = worse[name]
     report = {
         "schema": SCHEMA,
         "suite": suite.name,

@@ -4,9 +4,10 @@
 
 runs the drift Monte Carlo of the Ionian default (``drift.png``, ``cloud.npz``,
 ``summary.json``), the EWM-TOPSIS device ranking (``devices.json``), then ``subsearch
-evaluate`` of the paper's circular search, the IAMSAR patterns, greedy and the shipped PPO
-policy on common episodes (``results.json``, ``pt.png``, ``summary.md``), and prints where
-they are and the headline comparison.
+evaluate`` of the paper's circular search, the IAMSAR patterns, greedy, the receding-horizon
+planner and the shipped generalist PPO policy (``ppo_generalist.zip``, one policy for every
+sea and device, on SubSearch-v1) on common episodes (``results.json``, ``pt.png``,
+``summary.md``), and prints where they are and the headline comparison.
 """
 
 from __future__ import annotations
@@ -24,8 +25,8 @@ from .policies import short_name
 
 __all__ = ["SHIPPED_PPO", "run_demo"]
 
-SHIPPED_PPO = Path(__file__).resolve().parent / "models" / "ppo_ionian_rov.zip"
-HEURISTICS = ("circular", "expanding_square", "sector", "parallel_sweep", "greedy")
+SHIPPED_PPO = Path(__file__).resolve().parent / "models" / "ppo_generalist.zip"
+HEURISTICS = ("circular", "expanding_square", "sector", "parallel_sweep", "greedy", "planner")
 
 
 def run_demo(out: Path, *, particles: int = 100_000, episodes: int = 500, seed: int = 0) -> dict:

@@ -60,13 +60,14 @@ import numpy as np
 from numpy.typing import NDArray
 from tqdm.auto import tqdm
 
-from baselines import BASELINES, CircularSearch, Policy, SearchSetup, fit_logistic
+from baselines import BASELINES, CircularSearch, Policy, fit_logistic
 from baselines.base import search_setup
 from subsearch_env.config import Config, ConfigError, bounded, to_mapping
 from subsearch_env.envs import EnvConfig, SubSearchVectorEnv
 from subsearch_env.envs.search_env import v1_config
-from subsearch_env.search.stone import StoneBound, stone_bound
+from subsearch_env.search.stone import StoneBound
 
+from .bounds import stone_reference
 from .cloud_file import cloud_env, given_cloud
 from .policies import PPO_PREFIX, load_policy, load_team, policy_names, reads_traits, short_name
 from .reports import (
@@ -184,48 +185,6 @@ class EvaluationResult:
     def write(self, out: str | Path) -> list[Path]:
         """Write :data:`OUTPUT_FILES` into ``out``; returns their paths."""
         return write_evaluation(self.report, out)
-
-
-def _cell_distances_m(setup: SearchSetup) -> NDArray[np.float64]:
-    """From the host ship (the origin) to the nearest point of each grid cell (n_x, n_y), m."""
-    g = setup.grid
-    low_x = g.origin_x_m + g.cell_m * np.arange(g.n_x)[:, None]
-    low_y = g.origin_y_m + g.cell_m * np.arange(g.n_y)[None, :]
-    dx = np.maximum(np.maximum(low_x, -(low_x + g.cell_m)), 0.0)
-    dy = np.maximum(np.maximum(low_y, -(low_y + g.cell_m)), 0.0)
-    return np.hypot(dx, dy)
-
-
-def stone_reference(setup: SearchSetup, times_s: NDArray[np.float64]) -> StoneBound:
-    """Stone's bound of the env's prior and device on the mission clock (module docstring).
-
-    A randomised scenario's episodes each draw a variant, which the env shows the searcher: the
-    bound is then the mean of the variants' bounds (P*, mean time), its transit the earliest.
-    """
-    sensor = setup.device.sensor
-    speed = setup.device.cruise_speed_mps
-    clock = np.minimum(times_s, setup.horizon_s)
-    # a definite-range sensor: its swath with p_d per pass; otherwise the exponential law
-    definite = sensor.model == "definite_range"
-    width_m = sensor.swath_width_m if definite else sensor.sweep_width_m
-    detection = "definite" if definite else "exponential"
-    extra = {"pass_probability": sensor.detection_probability} if definite else {}
-    reached_s = (
-        setup.deployment_s + np.maximum(_cell_distances_m(setup) - sensor.reach_m, 0.0) / speed
-    )
-    bounds = []
-    for prior in setup.priors:
-        transit_s = reached_s if definite else float(reached_s[prior > 0.0].min())
-        bound = stone_bound(
-            prior, setup.grid.cell_area_m2, width_m, speed, clock, detection, transit_s, **extra
-        )
-        bounds.append(bound)
-    return StoneBound(
-        times_s=clock,
-        pos=np.mean([b.pos for b in bounds], axis=0),
-        mean_time_lower_bound_s=float(np.mean([b.mean_time_lower_bound_s for b in bounds])),
-        transit_s=min(b.transit_s for b in bounds),
-    )
 
 
 def run_evaluation(

@@ -11,6 +11,9 @@ and whether each was found; per scenario Stone's bound b_s on the restricted mea
   of them found;
 - ``wins_vs_<reference>``: the scenarios where the policy's restricted mean is below the
   reference's (the reference never wins against itself);
+- ``worse_than_circular_99`` (where ``circular`` ran): the scenarios on which the policy is
+  slower than the circular search with the paired 99 % interval over that scenario's episodes
+  wholly above 0 (:func:`worse_scenarios`);
 - ``paired_vs_<reference>``: the mean over all episodes of r[s, p, k] - r[s, ref, k] (the same
   episodes: common random numbers), with a 95 % cluster-bootstrap interval: scenarios are
   resampled with replacement, each keeping its episodes' paired differences, so the interval
@@ -36,12 +39,13 @@ from numpy.typing import NDArray
 from subsearch_env.atomic import atomic_path, write_text
 
 from .reports import _cell, prepare_output_dir
-from .stats import paired_difference
+from .stats import paired_difference, paired_interval
 
 __all__ = [
     "LEADERBOARD_FILES",
     "SCHEMA",
     "ScenarioRun",
+    "worse_scenarios",
     "leaderboard_markdown",
     "plot_ratios",
     "scenario_entry",
@@ -52,7 +56,7 @@ __all__ = [
 SCHEMA = "subsearch-leaderboard/1"
 _BOUND_NOTE = {
     False: "Bound: Stone's restricted-mean bound of the scenario's prior and device "
-    "(agents/evaluation.py): a ratio of 1 would be a search as good as any can be.",
+    "(agents/bounds.py): a ratio of 1 would be a search as good as any can be.",
     True: "Bound: min(1, K sum_a P*_a(t)) integrated over the horizon, a valid but loose lower "
     "bound for a fleet (agents/benchmark.py): its ratios compare policies, not distances to an "
     "optimum.",
@@ -89,6 +93,7 @@ def scenario_entry(run: ScenarioRun) -> dict[str, Any]:
                 "restricted_mean_h": float(times.mean()),
                 "found": int(run.found[name].sum()),
                 "episodes": int(times.size),
+                "restricted_h": [round(float(t), 6) for t in times],  # episode by episode
             }
             for name, times in run.restricted_h.items()
         },
@@ -123,6 +128,25 @@ def suite_statistics(
             f"paired_vs_{reference}": paired_difference(mean, ref, resamples, seed),
         }
     return table
+
+
+def worse_scenarios(
+    restricted_h: Mapping[str, NDArray], ids: Sequence[str], against: str, level: float = 0.99,
+    resamples: int = 2000, seed: int = 0,
+) -> dict[str, list[str]]:  # fmt: skip
+    """Per policy, the scenarios on which it is slower than ``against`` with the paired
+    ``level`` interval (episodes resampled, each pair together) wholly above 0."""
+    reference = np.asarray(restricted_h[against], dtype=np.float64)
+    worse: dict[str, list[str]] = {}
+    for name, times in restricted_h.items():
+        times = np.asarray(times, dtype=np.float64)
+        worse[name] = [
+            ids[s]
+            for s in range(times.shape[0])
+            if name != against
+            and paired_interval(times[s], reference[s], level, resamples, seed + s)[0] > 0.0
+        ]
+    return worse
 
 
 def _ordered(report: dict[str, Any]) -> list[str]:
@@ -165,6 +189,15 @@ def leaderboard_markdown(report: dict[str, Any]) -> str:
             f"{p['mean_restricted_h']:.2f} | {p['found_fraction']:.1%} | "
             f"{p[f'wins_vs_{reference}']}/{n_scenarios} | {_cell(p[f'paired_vs_{reference}'])} |"
         )
+    worse = {
+        name: p["worse_than_circular_99"]
+        for name, p in report["policies"].items()
+        if p.get("worse_than_circular_99")
+    }
+    if any("worse_than_circular_99" in p for p in report["policies"].values()):
+        shown = "; ".join(f"{n}: {', '.join(ids)}" for n, ids in worse.items()) or "none"
+        lines += ["", "Slower than circular on a scenario, its paired 99 % interval over the "
+                  f"episodes wholly above 0: {shown}."]  # fmt: skip
     lines += ["", _BOUND_NOTE[report["fleet"]], ""]
     return "\n".join(lines)
 

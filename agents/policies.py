@@ -66,13 +66,9 @@ def reads_traits(spec: str) -> bool:
     from .model_files import model_layout
 
     path = Path(spec[len(PPO_PREFIX) :].strip())
-    try:
-        blob = path.read_bytes()
-    except OSError as exc:
-        raise FileNotFoundError(
-            f"policy {spec!r}: cannot read {str(path)!r} ({exc.strerror})"
-        ) from None
-    layout = model_layout(blob, f"policy {spec!r}")
+    if not path.is_file():
+        return False  # the loader says so, in its one line
+    layout = model_layout(path.read_bytes(), f"policy {spec!r}")
     shape = layout.observation_space.get("_shape")
     cells = layout.policy_kwargs.get("cells")
     default = ObservationConfig()

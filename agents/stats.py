@@ -1,7 +1,8 @@
 """The evaluation's statistics: percentile-bootstrap and Wilson intervals over episodes.
 
-Every interval is a 95 % one. A statistic is reported as ``{"value": x, "ci95": [low, high]}``
-(JSON-ready), null where it does not exist (no finds, a median that is never reached).
+Every interval is a 95 % one (but :func:`paired_interval`'s, at the level asked). A statistic
+is reported as ``{"value": x, "ci95": [low, high]}`` (JSON-ready), null where it does not exist
+(no finds, a median that is never reached).
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["Z95", "bootstrap", "mean_found", "paired_difference", "wilson"]
+__all__ = ["Z95", "bootstrap", "mean_found", "paired_difference", "paired_interval", "wilson"]
 
 Z95 = 1.959963984540054  # two-sided 95 % normal quantile
 _BOOTSTRAP_CHUNK = 250  # resamples drawn at once: bounds memory to 250 x episodes indices
@@ -62,6 +63,19 @@ def paired_difference(
     bootstrap interval: resampling episodes, not policies, keeps each pair together."""
     difference = np.asarray(values, dtype=np.float64) - np.asarray(reference, dtype=np.float64)
     return bootstrap(lambda idx: difference[idx].mean(axis=1), difference.size, resamples, seed)
+
+
+def paired_interval(
+    values: NDArray, reference: NDArray, level: float, resamples: int = 2000, seed: int = 0
+) -> tuple[float, float]:
+    """The two-sided ``level`` percentile-bootstrap interval of the mean of ``values -
+    reference`` over paired episodes ((n,) each)."""
+    difference = np.asarray(values, dtype=np.float64) - np.asarray(reference, dtype=np.float64)
+    rng = np.random.default_rng(seed)
+    means = difference[rng.integers(0, difference.size, (resamples, difference.size))].mean(1)
+    tail = 0.5 * (1.0 - level)
+    low, high = np.quantile(means, [tail, 1.0 - tail], method="inverted_cdf")
+    return float(low), float(high)
 
 
 def wilson(found: NDArray, n: int) -> tuple[NDArray, NDArray]:

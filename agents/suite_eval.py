@@ -32,6 +32,7 @@ from subsearch_env.envs import SubSearchVectorEnv
 from subsearch_env.envs.search_env import v1_config
 from subsearch_env.envs.suites import load_suite
 
+from .bounds import fleet_bound_s, stone_reference
 from .callbacks import save_atomic
 from .cells import CellGeometry
 
@@ -53,8 +54,6 @@ class SuiteScenes:
     def __init__(
         self, suite: str, episodes: int, cloud_particles: int = 20000, traits: bool = True
     ) -> None:
-        from .evaluation import stone_reference
-
         loaded = load_suite(suite)
         self.name, self.seeds = loaded.name, tuple(loaded.episode_seed + k for k in range(episodes))
         self.fleet = loaded.fleet
@@ -82,7 +81,6 @@ def _fleet_entry(entry_id: str, instance: Any, cloud_particles: int, traits: boo
     from subsearch_env.envs.multi_env import MultiSearchEnv
     from subsearch_env.envs.types import FLEET_SLOTS
 
-    from .benchmark import fleet_bound_s
 
     observation = {"device_traits": True, "teammate_slots": FLEET_SLOTS} if traits else {}
     env = MultiSearchEnv(

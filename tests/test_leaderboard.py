@@ -125,21 +125,25 @@ def test_leaderboard_files_and_keys(leaderboard: tuple[BenchmarkResult, Path]) -
         assert set(scenario) == {"id", "sea", "bound_h", "policies"}
         assert list(scenario["policies"]) == names
         for name, p in scenario["policies"].items():
-            assert set(p) == {"restricted_mean_h", "found", "episodes"}
+            assert set(p) == {"restricted_mean_h", "found", "episodes", "restricted_h"}
             assert p["episodes"] == EPISODES and 0 <= p["found"] <= EPISODES
+            np.testing.assert_allclose(p["restricted_h"], run.restricted_h[name], atol=1e-6)
             assert p["restricted_mean_h"] == run.restricted_h[name].mean()
             # Stone's bound holds for every policy, scenario by scenario
             assert _below_every_mean(scenario["bound_h"], run.restricted_h[name])
-    for p in data["policies"].values():
+    for name, p in data["policies"].items():
         assert set(p) == {
             "geomean_ratio_to_bound",
             "mean_restricted_h",
             "found_fraction",
             "wins_vs_greedy",
             "paired_vs_greedy",
+            "worse_than_circular_99",
         }
+        assert set(p["worse_than_circular_99"]) <= {"tiny-000", "tiny-001"}
         assert p["geomean_ratio_to_bound"] > 1.0
         assert set(p["paired_vs_greedy"]) == {"value", "ci95"}
+    assert data["policies"]["circular"]["worse_than_circular_99"] == []
     table = (out / "leaderboard.md").read_text()
     assert data["command"] in table and data["code_version"] in table
     rows = [line.split("|")[2].strip() for line in table.splitlines() if line.startswith("| ")]
@@ -225,3 +229,18 @@ def test_bad_input_is_one_line(
     assert main(argv) == 2
     err = capsys.readouterr().err
     assert message in err and err.count("\n") == 1
+
+
+def test_worse_scenarios_need_the_whole_paired_interval_above_zero() -> None:
+    from agents.leaderboard import worse_scenarios
+
+    rng = np.random.default_rng(0)
+    circular = rng.uniform(1.0, 3.0, (3, 20))
+    clearly_slower = circular + 1.0  # every episode an hour later
+    mixed = circular + rng.normal(0.0, 1.0, (3, 20))  # no clear difference
+    mixed[1] = circular[1] + 0.5
+    worse = worse_scenarios(
+        {"circular": circular, "slow": clearly_slower, "mixed": mixed}, ["s0", "s1", "s2"],
+        "circular",
+    )  # fmt: skip
+    assert worse == {"circular": [], "slow": ["s0", "s1", "s2"], "mixed": ["s1"]}
