@@ -6,7 +6,7 @@
 env:
   generator: shipped          # configs/generator.yaml, shipped with the package
   fleet: true                 # its fleet instances; the rows take fleet sizes 1, 2, 3 in turn
-  pool_size: 192              # pre-drifted scenes the episodes draw from (agents/scene_pool.py)
+  pool_size: 96               # pre-drifted scenes the episodes draw from (agents/scene_pool.py)
   pool_refresh: 2             # scenes replaced after each rollout, drifted in the background
   config:
     decision_interval_s: 120.0
@@ -21,7 +21,7 @@ env:
       cost_weight_per_kusd: 0.05
       shaping_scale: 10.0
       shaping_gamma: 0.995
-    cloud_particles: 20000
+    cloud_particles: 10000     # the convoy drift is the cost: half the benchmark's
     cloud_seed: 0
     life_support_h: 72.0
 ppo:
