@@ -11,6 +11,7 @@ import subsearch_env as ss
 from subsearch_env import ConfigError
 from subsearch_env.drift.interaction import (
     ConvoyConfig,
+    _integrate_convoy,
     _line_astern,
     added_mass_coupling,
     equivalent_radius_m,
@@ -21,6 +22,7 @@ from subsearch_env.drift.interaction import (
 )
 from subsearch_env.drift.lanes import integrate
 from subsearch_env.drift.montecarlo import drift_params, sample_release
+from subsearch_env.drift.step import STATUS_SEAFLOOR
 from subsearch_env.ocean import build_ocean
 
 RHO = 1028.0
@@ -127,6 +129,30 @@ def test_convoy_release_and_coupling_strength(scenario: ss.Scenario) -> None:
     close, apart = shift_m(5.0), shift_m(40.0)
     assert 0.0 < apart < close
     assert close < 50.0  # the coupling nudges a drift of kilometres, it does not take it over
+
+
+def test_an_unresolved_close_encounter_is_substepped_not_run_away(scenario: ss.Scenario) -> None:
+    """Two hulls 0.5 m apart (inside contact) sinking in tandem at 3 m/s, in full 15 s steps: a
+    single split kick of the flow term is several times their speed. Unresolved, the kicks fed
+    on each other to overflow (ZeroDivisionError in the kernel); resolved, the pair repels, sinks
+    and rests on the seabed within tens of metres of where the uncoupled pair does."""
+    ocean = build_ocean(scenario)
+    params = drift_params(scenario, ocean)
+    const = params.const._replace(first_step_s=params.const.dt_s)
+    leader, forcing = sample_release(scenario, ocean, 1, np.random.default_rng(0))
+    state0 = np.repeat(leader[:, None, :], 2, axis=1)
+    state0[0, :, 3:6] = [0.0, 0.0, 3.0]
+    state0[0, 1, 2] += 0.5
+    tables = (params.depth_m, params.density_kgpm3, params.currents_mps, const, 7, A)
+    final, status, t_rest = _integrate_convoy(state0.copy(), forcing, *tables, True)
+    apart, _, apart_rest = _integrate_convoy(state0.copy(), forcing, *tables, False)
+    assert np.isfinite(final).all() and np.isfinite(t_rest).all()
+    np.testing.assert_array_equal(status, STATUS_SEAFLOOR)
+    np.testing.assert_array_equal(final[..., 3:], 0.0)  # at rest on the bed
+    seabed_m = ocean.depth_at(final[0, :, 0], final[0, :, 1])
+    np.testing.assert_allclose(final[0, :, 2], seabed_m, rtol=1e-9)
+    assert np.linalg.norm(final[..., :3] - apart[..., :3], axis=-1).max() < 50.0
+    assert np.abs(t_rest - apart_rest).max() < 300.0
 
 
 def test_joint_cloud_is_cached_and_read_only(scenario: ss.Scenario) -> None:

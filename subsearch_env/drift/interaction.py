@@ -37,6 +37,10 @@ Our reading of eqs 19-23 (the paper states the principle, not the added masses):
 Contact is not modelled: for c below a_alpha + a_beta the series is held at its contact value.
 A vehicle on the seabed (gliding or at rest) is held by the bed and leaves the coupling. The
 coupling enters by Strang splitting: half a kick of F/M, the vehicle's own step, half a kick.
+A kick is first order in the step, so a close encounter that a 15 s step does not resolve (the
+flow term's kick several times the hulls' speed: two hulls within contact at a few m/s) is
+stepped again in 2, 4, ... substeps until it is; unresolved, such kicks feed on each other
+(each ~U^2) and run to overflow.
 At the default 15 m spacing the coupling is ~0.1 % of the hull's inertia (30 kg of 25 t) and
 moves resting places by tens of centimetres; it grows as 1/c^3 within a few hull lengths, as
 the paper's "interaction when close" suggests.
@@ -150,14 +154,15 @@ def interaction_forces(
 
 
 @_inline
-def _pair_force(
+def _pair_force_parts(
     rx: float, ry: float, rz: float, ux: float, uy: float, uz: float, ax: float, ay: float,
     az: float, kappa: float, contact_m: float,
-) -> tuple[float, float, float]:  # fmt: skip
-    """F_{alpha <- beta} (N) for beta at r = x_beta - x_alpha, moving at U, accelerating at a."""
+) -> tuple[float, float, float, float, float, float]:  # fmt: skip
+    """F_{alpha <- beta} (N) for beta at r = x_beta - x_alpha, moving at U, accelerating at a,
+    in its two parts: -A a (x, y, z), then the flow term kappa / c^4 [...] (x, y, z)."""
     dist = math.sqrt(rx * rx + ry * ry + rz * rz)
     if dist == 0.0:
-        return 0.0, 0.0, 0.0  # no direction to push along; contact is not modelled anyway
+        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0  # no direction to push along; no contact model
     ex, ey, ez = rx / dist, ry / dist, rz / dist
     dist = max(dist, contact_m)
     e_a = ex * ax + ey * ay + ez * az
@@ -167,10 +172,33 @@ def _pair_force(
     flow = kappa / dist**4
     radial = 3.0 * u_u - 15.0 * e_u * e_u
     return (
-        -mass * (ax - 3.0 * ex * e_a) + flow * (6.0 * ux * e_u + radial * ex),
-        -mass * (ay - 3.0 * ey * e_a) + flow * (6.0 * uy * e_u + radial * ey),
-        -mass * (az - 3.0 * ez * e_a) + flow * (6.0 * uz * e_u + radial * ez),
+        -mass * (ax - 3.0 * ex * e_a),
+        -mass * (ay - 3.0 * ey * e_a),
+        -mass * (az - 3.0 * ez * e_a),
+        flow * (6.0 * ux * e_u + radial * ex),
+        flow * (6.0 * uy * e_u + radial * ey),
+        flow * (6.0 * uz * e_u + radial * ez),
     )
+
+
+@_inline
+def _pair_force(
+    rx: float, ry: float, rz: float, ux: float, uy: float, uz: float, ax: float, ay: float,
+    az: float, kappa: float, contact_m: float,
+) -> tuple[float, float, float]:  # fmt: skip
+    """F_{alpha <- beta} (N) for beta at r = x_beta - x_alpha, moving at U, accelerating at a."""
+    mx, my, mz, fx, fy, fz = _pair_force_parts(rx, ry, rz, ux, uy, uz, ax, ay, az, kappa, contact_m)
+    return mx + fx, my + fy, mz + fz
+
+
+# A step of a close encounter whose flow-term kick exceeds MAX_FLOW_KICK_PER_SPEED times the
+# fastest free hull's speed is redone in up to 2^MAX_HALVINGS substeps: the split kick is first
+# order in the step, and kicks of several times the speed feed on each other (~U^2 each) and run
+# to overflow. 2.5, not 1: kicks of up to twice the speed occur in drifts that come to rest
+# (inaccurate, not run away) and those clouds keep their bits; a runaway passes 2.5 on its way.
+MAX_FLOW_KICK_PER_SPEED = 2.5
+MAX_HALVINGS = 12
+_UNRESOLVED = f"convoy coupling: a close encounter unresolved in {1 << MAX_HALVINGS} substeps"
 
 
 @_jit
@@ -179,9 +207,10 @@ def _coupling_kick(
     depth: np.ndarray,
     density: np.ndarray, currents: np.ndarray, c: Constants, radius_m: float,
     own: np.ndarray, mass: np.ndarray, rho: np.ndarray,
-) -> None:  # fmt: skip
+) -> bool:  # fmt: skip
     """Add h F_alpha / M_alpha to the velocity of every free vehicle of one joint sample (still
-    moving, off the bed: the bed holds the others).
+    moving, off the bed: the bed holds the others). Returns whether the kick resolved the
+    encounter: no hull's flow-term kick over MAX_FLOW_KICK_PER_SPEED times the fastest speed.
 
     ``own``, ``mass`` (k, 3) and ``rho`` (k,) are scratch: each vehicle's acceleration under its
     own forces (dU_beta/dt of eq 21), its inertia per axis and the water's density there.
@@ -190,6 +219,7 @@ def _coupling_kick(
     free = np.empty(n, dtype=np.bool_)
     for j in range(n):
         free[j] = status[j] == STATUS_MOVING and not on_bed[j]
+    fastest_mps = 0.0
     for j in range(n):
         if not free[j]:
             continue
@@ -200,20 +230,69 @@ def _coupling_kick(
         wet_kg, rho_j, _ = vehicle(t, x, y, z, density, c)
         rho[j] = rho_j
         mass[j, 0], mass[j, 1], mass[j, 2] = inertia_kg(wet_kg, rho_j, c)
+        fastest_mps = max(fastest_mps, math.sqrt(u * u + v * v + w * w))
     kappa_per_rho = math.pi * radius_m**6
+    resolved = True
     for a in range(n):
         if not free[a]:
             continue
+        flow_x, flow_y, flow_z = 0.0, 0.0, 0.0
         for b in range(n):
             if b == a or not free[b]:
                 continue
-            fx, fy, fz = _pair_force(
+            mx, my, mz, qx, qy, qz = _pair_force_parts(
                 s[b, 0] - s[a, 0], s[b, 1] - s[a, 1], s[b, 2] - s[a, 2], s[b, 3], s[b, 4],
                 s[b, 5], own[b, 0], own[b, 1], own[b, 2], kappa_per_rho * rho[a], 2.0 * radius_m,
             )  # fmt: skip
-            s[a, 3] += h * fx / mass[a, 0]
-            s[a, 4] += h * fy / mass[a, 1]
-            s[a, 5] += h * fz / mass[a, 2]
+            s[a, 3] += h * (mx + qx) / mass[a, 0]
+            s[a, 4] += h * (my + qy) / mass[a, 1]
+            s[a, 5] += h * (mz + qz) / mass[a, 2]
+            flow_x += qx
+            flow_y += qy
+            flow_z += qz
+        flow_kick_mps = h * math.sqrt(
+            (flow_x / mass[a, 0]) ** 2 + (flow_y / mass[a, 1]) ** 2 + (flow_z / mass[a, 2]) ** 2
+        )
+        if flow_kick_mps > MAX_FLOW_KICK_PER_SPEED * fastest_mps:
+            resolved = False
+    return resolved
+
+
+@_inline
+def _convoy_step(
+    t: float, dt: float, counter: int, s: np.ndarray, status: np.ndarray, t_rest: np.ndarray,
+    keys: np.ndarray, on_bed: np.ndarray, depth: np.ndarray, histories: list, fp: tuple,
+    depth_m: np.ndarray, density: np.ndarray, currents: np.ndarray, c: Constants,
+    radius_m: float, couple: bool, own: np.ndarray, mass: np.ndarray, rho: np.ndarray,
+) -> tuple[int, bool]:  # fmt: skip
+    """One Strang step of one joint sample from time t: half a kick, each vehicle's own step
+    (white noise drawn at ``counter``), half a kick. Returns (how many vehicles came to rest,
+    whether both kicks resolved the encounter)."""
+    resolved = True
+    if couple:
+        resolved = _coupling_kick(
+            t, 0.5 * dt, s, status, on_bed, fp, depth, density, currents, c, radius_m,
+            own, mass, rho,
+        )  # fmt: skip
+    stopped = 0
+    for j in range(s.shape[0]):
+        if status[j] != STATUS_MOVING:
+            continue
+        state, bed, depth_j, reached, histories[j] = advance(
+            t, dt, counter, s[j], fp, keys[j], on_bed[j], depth[j], depth_m, density,
+            currents, c, histories[j],
+        )  # fmt: skip
+        on_bed[j], depth[j] = bed, depth_j
+        if state != STATUS_MOVING:
+            status[j] = state
+            t_rest[j] = reached
+            stopped += 1
+    if couple:
+        resolved &= _coupling_kick(
+            t + dt, 0.5 * dt, s, status, on_bed, fp, depth, density, currents, c, radius_m,
+            own, mass, rho,
+        )  # fmt: skip
+    return stopped, resolved
 
 
 # Serial: a cloud's worth of vehicles in samples of k runs in about a second, and a parallel
@@ -227,12 +306,19 @@ def _integrate_convoy(
 
     Vehicle j of sample n draws its white noise as particle n k + j of ``lanes.integrate``
     with the same seed, so without the coupling each vehicle is that particle, step for step.
+    A step that does not resolve a close encounter is taken again as 2, 4, ... substeps, each
+    drawing its own white noise (the step's variance in all).
     """
     n_samples, n_vehicles = state0.shape[0], state0.shape[1]
     final = state0.copy()
     status = np.zeros((n_samples, n_vehicles), dtype=np.int8)
     t_rest = np.full((n_samples, n_vehicles), c.max_time_s)
     root = splitmix64(np.uint64(seed))
+    saved_s = np.empty((n_vehicles, 6))
+    saved_status = np.empty(n_vehicles, dtype=np.int8)
+    saved_rest = np.empty(n_vehicles)
+    saved_bed = np.empty(n_vehicles, dtype=np.bool_)
+    saved_depth = np.empty(n_vehicles)
     for n in range(n_samples):
         s = final[n]
         fp = forcing_row(forcing, n)
@@ -243,6 +329,7 @@ def _integrate_convoy(
         mass = np.empty((n_vehicles, 3))
         rho = np.empty(n_vehicles)
         histories = [NO_HISTORY] * n_vehicles
+        saved_histories = [NO_HISTORY] * n_vehicles
         for j in range(n_vehicles):
             keys[j] = particle_key(root, n * n_vehicles + j)
             s[j, 2], on_bed[j], depth[j] = release(s[j, 0], s[j, 1], s[j, 2], depth_m, c)
@@ -253,28 +340,43 @@ def _integrate_convoy(
         while t < c.max_time_s and moving > 0:
             dt, step_s = step_length(step_s, t, c)
             if couple:
-                _coupling_kick(
-                    t, 0.5 * dt, s, status[n], on_bed, fp, depth, density, currents, c,
-                    radius_m, own, mass, rho,
-                )  # fmt: skip
-            for j in range(n_vehicles):
-                if status[n, j] != STATUS_MOVING:
-                    continue
-                state, bed, depth_j, reached, histories[j] = advance(
-                    t, dt, k, s[j], fp, keys[j], on_bed[j], depth[j], depth_m, density,
-                    currents, c, histories[j],
-                )  # fmt: skip
-                on_bed[j], depth[j] = bed, depth_j
-                if state != STATUS_MOVING:
-                    status[n, j] = state
-                    t_rest[n, j] = reached
-                    moving -= 1
+                saved_s[:] = s
+                saved_status[:] = status[n]
+                saved_rest[:] = t_rest[n]
+                saved_bed[:] = on_bed
+                saved_depth[:] = depth
+                for j in range(n_vehicles):
+                    saved_histories[j] = histories[j]
+            parts = 1
+            while True:
+                stopped, resolved = 0, True
+                sub_s = dt / parts
+                for i in range(parts):
+                    # substep i of `parts` draws counter (parts + i) 2^32 + k: none of them is a
+                    # step's own counter k, nor another substep's
+                    counter = k if parts == 1 else ((parts + i) << 32) + k
+                    done, resolved = _convoy_step(
+                        t + i * sub_s, sub_s, counter, s, status[n], t_rest[n], keys, on_bed,
+                        depth, histories, fp, depth_m, density, currents, c, radius_m, couple,
+                        own, mass, rho,
+                    )  # fmt: skip
+                    stopped += done
+                    if not resolved:
+                        break
+                if resolved:
+                    break
+                if parts == 1 << MAX_HALVINGS:
+                    raise ValueError(_UNRESOLVED)
+                s[:] = saved_s
+                status[n, :] = saved_status
+                t_rest[n, :] = saved_rest
+                on_bed[:] = saved_bed
+                depth[:] = saved_depth
+                for j in range(n_vehicles):
+                    histories[j] = saved_histories[j]
+                parts *= 2
+            moving -= stopped
             t += dt
-            if couple:
-                _coupling_kick(
-                    t, 0.5 * dt, s, status[n], on_bed, fp, depth, density, currents, c,
-                    radius_m, own, mass, rho,
-                )  # fmt: skip
             k += 1
     return final, status, t_rest
 
