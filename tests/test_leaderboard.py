@@ -131,7 +131,7 @@ def test_leaderboard_files_and_keys(leaderboard: tuple[BenchmarkResult, Path]) -
             assert p["restricted_mean_h"] == run.restricted_h[name].mean()
             # Stone's bound holds for every policy, scenario by scenario
             assert _below_every_mean(scenario["bound_h"], run.restricted_h[name])
-    for name, p in data["policies"].items():
+    for p in data["policies"].values():
         assert set(p) == {
             "geomean_ratio_to_bound",
             "mean_restricted_h",

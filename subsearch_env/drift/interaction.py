@@ -38,12 +38,14 @@ Contact is not modelled: for c below a_alpha + a_beta the series is held at its 
 A vehicle on the seabed (gliding or at rest) is held by the bed and leaves the coupling. The
 coupling enters by Strang splitting: half a kick of F/M, the vehicle's own step, half a kick.
 A kick is first order in the step, so a close encounter that a 15 s step does not resolve (the
-flow term's kick several times the hulls' speed: two hulls within contact at a few m/s) is
+flow term's kick larger than the hulls' speed: two hulls within contact at about 1 m/s) is
 stepped again in 2, 4, ... substeps until it is; unresolved, such kicks feed on each other
 (each ~U^2) and run to overflow.
-At the default 15 m spacing the coupling is ~0.1 % of the hull's inertia (30 kg of 25 t) and
-moves resting places by tens of centimetres; it grows as 1/c^3 within a few hull lengths, as
-the paper's "interaction when close" suggests.
+At the default 15 m spacing the coupling is ~0.1 % of the hull's inertia (30 kg of 25 t); it
+grows as 1/c^3 within a few hull lengths, as the paper's "interaction when close" suggests.
+Hulls released together come within contact in most joint samples, so the coupling moves
+resting places by metres (a median of about 10 m against the uncoupled drift in the fleet
+suites' convoys), more on slopes and at neutral buoyancy.
 """
 
 from __future__ import annotations
@@ -193,10 +195,11 @@ def _pair_force(
 
 # A step of a close encounter whose flow-term kick exceeds MAX_FLOW_KICK_PER_SPEED times the
 # fastest free hull's speed is redone in up to 2^MAX_HALVINGS substeps: the split kick is first
-# order in the step, and kicks of several times the speed feed on each other (~U^2 each) and run
-# to overflow. 2.5, not 1: kicks of up to twice the speed occur in drifts that come to rest
-# (inaccurate, not run away) and those clouds keep their bits; a runaway passes 2.5 on its way.
-MAX_FLOW_KICK_PER_SPEED = 2.5
+# order in the step, and a kick larger than the speed itself is no perturbation: it reverses or
+# multiplies a velocity in one step, and repeated, such kicks feed on each other (~U^2 each) and
+# run to overflow. Resolved at 1, a close pass deviates half as far from the uncoupled drift as
+# one let through up to 2.5 times the speed.
+MAX_FLOW_KICK_PER_SPEED = 1.0
 MAX_HALVINGS = 12
 _UNRESOLVED = f"convoy coupling: a close encounter unresolved in {1 << MAX_HALVINGS} substeps"
 
