@@ -31,7 +31,7 @@ from typing import Any
 
 import numpy as np
 from gymnasium import spaces
-from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvStepReturn
+from stable_baselines3.common.vec_env.base_vec_env import VecEnvStepReturn
 
 from baselines.base import BaselinePolicy, search_setup
 from subsearch_env.config import ConfigError, from_mapping, to_mapping
@@ -39,6 +39,7 @@ from subsearch_env.envs.engine import SearchEngine
 from subsearch_env.envs.generator import train_instance
 from subsearch_env.envs.generator_config import GeneratorConfig
 from subsearch_env.envs.instances import Instance
+from subsearch_env.envs.sb3 import OneObjectVecEnv
 from subsearch_env.envs.types import FLEET_SLOTS, EnvConfig
 
 from .cells import CellGeometry
@@ -209,7 +210,7 @@ class ScenePool:
         return scene.teachers
 
 
-class PoolVecEnv(VecEnv):
+class PoolVecEnv(OneObjectVecEnv):
     """Episodes of the pool's scenes as SB3 slots (module docstring): ``n_episodes`` rows,
     each an episode of one scene; a row of a fleet of A devices holds A consecutive slots
     (one policy shared by every device, each slot its episode's team reward). A fleet pool's
@@ -339,23 +340,3 @@ class PoolVecEnv(VecEnv):
 
     def close(self) -> None:
         self.pool.close()
-
-    def get_attr(self, attr_name: str, indices: Any = None) -> list[Any]:
-        return [getattr(self, attr_name)] * len(self._indices(indices))
-
-    def set_attr(self, attr_name: str, value: Any, indices: Any = None) -> None:
-        setattr(self, attr_name, value)
-
-    def env_method(
-        self, method_name: str, *args: Any, indices: Any = None, **kwargs: Any
-    ) -> list[Any]:
-        return [getattr(self, method_name)(*args, **kwargs)] * len(self._indices(indices))
-
-    def env_is_wrapped(self, wrapper_class: type, indices: Any = None) -> list[bool]:
-        return [False] * len(self._indices(indices))
-
-    def _indices(self, indices: Any) -> list[int]:
-        if indices is None:
-            return list(range(self.num_envs))
-        return [indices] if isinstance(indices, int) else list(indices)
-

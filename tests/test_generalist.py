@@ -172,3 +172,20 @@ def test_val_score_of_a_policy_is_the_benchmarks_headline(tmp_path: Path) -> Non
     bad.write_text('[{"timesteps": 1}]')
     with pytest.raises(ConfigError, match="corrupt validation history"):
         read_val_history(bad)
+
+
+def test_the_shipped_generalists_run_on_v1_beside_v0_baselines() -> None:
+    from agents.evaluation import evaluate
+    from agents.policies import reads_traits
+
+    models = Path(__file__).resolve().parents[1] / "agents" / "models"
+    assert reads_traits(f"ppo:{models / 'ppo_generalist.zip'}")
+    assert reads_traits(f"ppo:{models / 'ppo_generalist_fleet.zip'}")
+    assert not reads_traits(f"ppo:{models / 'ppo_ionian_rov.zip'}")
+    assert not reads_traits("greedy") and not reads_traits("ppo:/no/such.zip")
+    result = evaluate(
+        f"greedy,ppo:{models / 'ppo_generalist.zip'}", scenario="caribbean", device="sonar",
+        episodes=2, cloud_particles=PARTICLES, bootstrap_resamples=100, progress=False,
+    )  # fmt: skip
+    generalist = result.outcomes["ppo:ppo_generalist.zip"]
+    assert generalist.episodes == 2 and np.isfinite(generalist.time_s).all()

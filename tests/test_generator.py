@@ -91,11 +91,11 @@ def suites():
 
 
 def test_the_shipped_suites_lie_in_their_seed_ranges_with_their_sizes(suites) -> None:
-    sizes = {"val": 50, "test": 100, "test-fleet": 50}
+    sizes = {"val": 50, "test": 100, "test-fleet": 50, "val-fleet": 24}
     seen: set[int] = set()
     for name, suite in suites.items():
         assert suite.name == name and suite.version == 1 and len(suite) == sizes[name]
-        assert suite.fleet == (name == "test-fleet")
+        assert suite.fleet == name.endswith("-fleet")
         seeds = [e.seed for e in suite.entries]
         assert all(s in SUITE_SEEDS[name] for s in seeds) and not seen & set(seeds)
         seen |= set(seeds)

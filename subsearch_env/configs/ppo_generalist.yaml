@@ -41,7 +41,7 @@ ppo:
   pretrain_steps: 65536
   pretrain_rounds: 4
   pretrain_epochs: 10
-  teacher: planner            # DAgger from the receding-horizon planner
+  teacher: greedy             # DAgger from greedy: its clone is closer (val 1.186 vs 1.310)
   seed: 1000000               # train instances and episodes from here: clear of every suite
   device: cpu
 train:

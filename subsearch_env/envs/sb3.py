@@ -29,10 +29,34 @@ from .inputs import as_seed, check_actions
 from .multi_env import DEFAULT_FLEET, env_config, make_engine
 from .search_env import make_config
 
-__all__ = ["EngineVecEnv", "MultiSearchVecEnvSB3", "SubSearchVecEnvSB3"]
+__all__ = ["EngineVecEnv", "MultiSearchVecEnvSB3", "OneObjectVecEnv", "SubSearchVecEnvSB3"]
 
 
-class EngineVecEnv(VecEnv):
+class OneObjectVecEnv(VecEnv):
+    """A ``VecEnv`` whose envs are one object: attributes and methods are its own, for every
+    index; nothing wraps the envs inside."""
+
+    def get_attr(self, attr_name: str, indices: Any = None) -> list[Any]:
+        return [getattr(self, attr_name)] * len(self._indices(indices))
+
+    def set_attr(self, attr_name: str, value: Any, indices: Any = None) -> None:
+        setattr(self, attr_name, value)
+
+    def env_method(
+        self, method_name: str, *args: Any, indices: Any = None, **kwargs: Any
+    ) -> list[Any]:
+        return [getattr(self, method_name)(*args, **kwargs)] * len(self._indices(indices))
+
+    def env_is_wrapped(self, wrapper_class: type, indices: Any = None) -> list[bool]:
+        return [False] * len(self._indices(indices))
+
+    def _indices(self, indices: Any) -> list[int]:
+        if indices is None:
+            return list(range(self.num_envs))
+        return [indices] if isinstance(indices, int) else list(indices)
+
+
+class EngineVecEnv(OneObjectVecEnv):
     """The SB3 ``VecEnv`` of an engine's E episodes x A devices (module docstring)."""
 
     def __init__(self, engine: SearchEngine, seed: int = 0) -> None:
@@ -103,25 +127,6 @@ class EngineVecEnv(VecEnv):
 
     def close(self) -> None:
         pass
-
-    def get_attr(self, attr_name: str, indices: Any = None) -> list[Any]:
-        return [getattr(self, attr_name)] * len(self._indices(indices))
-
-    def set_attr(self, attr_name: str, value: Any, indices: Any = None) -> None:
-        setattr(self, attr_name, value)
-
-    def env_method(
-        self, method_name: str, *args: Any, indices: Any = None, **kwargs: Any
-    ) -> list[Any]:
-        return [getattr(self, method_name)(*args, **kwargs)] * len(self._indices(indices))
-
-    def env_is_wrapped(self, wrapper_class: type, indices: Any = None) -> list[bool]:
-        return [False] * len(self._indices(indices))
-
-    def _indices(self, indices: Any) -> list[int]:
-        if indices is None:
-            return list(range(self.num_envs))
-        return [indices] if isinstance(indices, int) else list(indices)
 
 
 class SubSearchVecEnvSB3(EngineVecEnv):

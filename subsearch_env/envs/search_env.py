@@ -24,14 +24,14 @@ def make_config(**kwargs: Any) -> EnvConfig:
 
 
 def v1_config(config: dict[str, Any]) -> dict[str, Any]:
-    """SubSearch-v1's keyword arguments: v0's, with ``observation.device_traits`` on unless
-    they set it (an ``observation`` section given without it keeps the traits)."""
+    """SubSearch-v1's keyword arguments: v0's, with ``observation.device_traits`` on (the rest
+    of an ``observation`` section given as it is)."""
     observation = config.get("observation")
     if observation is None:
         observation = {}
     elif not isinstance(observation, dict):
         observation = to_mapping(observation)
-    return {**config, "observation": {"device_traits": True, **observation}}
+    return {**config, "observation": {**observation, "device_traits": True}}
 
 
 def make_v1(scenario: Scenario | str | Path = "ionian", **config: Any) -> SubSearchEnv:
