@@ -48,14 +48,13 @@ import numpy as np
 from tqdm.auto import tqdm
 
 from baselines import BASELINES
-from baselines.base import search_setup
 from subsearch_env.config import Config, ConfigError, bounded
 from subsearch_env.envs import EnvConfig
-from subsearch_env.envs.instances import Instance
 from subsearch_env.envs.suites import Suite, SuiteEntry, load_suite
 from subsearch_env.resources import check_threads
 
-from .bounds import fleet_bound_s, stone_reference
+from .bounds import fleet_bound_s
+from .entries import entry_bound_s, entry_env, found_every_target, restricted_h
 from .leaderboard import (
     LEADERBOARD_FILES,
     SCHEMA,
@@ -80,7 +79,6 @@ __all__ = [
     "usable_cores",
 ]
 
-MAX_BATCH = 128  # episodes of a single-device entry stepped together
 
 
 def usable_cores() -> int:
@@ -154,35 +152,6 @@ class _Task:
     cloud_particles: int
 
 
-def _make_env(
-    instance: Instance, episodes: int, cloud_particles: int, traits: bool = False
-) -> Any:
-    """The entry's env: SubSearch-v0's vector env of its device, or the fleet env; with
-    ``traits`` (a model that reads them) SubSearch-v1's observation, teammates in fixed slots:
-    the same episodes, seed for seed."""
-    env = instance.env
-    if env.fleet:
-        from subsearch_env.envs.multi_env import MultiSearchEnv
-        from subsearch_env.envs.types import FLEET_SLOTS
-
-        observation = {"device_traits": True, "teammate_slots": FLEET_SLOTS} if traits else {}
-        return MultiSearchEnv(
-            instance.scenario, env.devices, env.n_targets, cloud_particles=cloud_particles,
-            observation=observation,
-        )  # fmt: skip
-    from subsearch_env.envs import SubSearchVectorEnv
-    from subsearch_env.envs.search_env import v1_config
-
-    width = min(episodes, MAX_BATCH)
-    config = {"device": env.device, "cloud_particles": cloud_particles}
-    return SubSearchVectorEnv(width, instance.scenario, **(v1_config(config) if traits else config))
-
-
-def _restricted_h(outcome: Any, horizon_s: float, fleet: bool) -> np.ndarray:
-    times_s = outcome.all_found_s if fleet else np.where(outcome.found, outcome.time_s, np.inf)
-    return np.minimum(times_s, horizon_s) / 3600.0
-
-
 def _run_task(task: _Task) -> ScenarioRun:
     """One scenario: its env, its bound and every policy's episodes (a worker's task)."""
     from subsearch_env.envs.generator import scenario_bank
@@ -200,17 +169,10 @@ def _run_task(task: _Task) -> ScenarioRun:
         scenario_bank(instance.scenario, task.cloud_particles, EnvConfig().cloud_seed)
     timing["cloud"] = time.perf_counter() - started - timing["ocean"]
     mark = time.perf_counter()
-    env = _make_env(instance, len(task.seeds), task.cloud_particles)
+    env = entry_env(instance, len(task.seeds), task.cloud_particles)
     timing["env"] = time.perf_counter() - mark
     mark = time.perf_counter()
-    if fleet:
-        engine = env.engine
-        horizon_s = max(search_setup(engine, agent=a).horizon_s for a in range(engine.n_agents))
-        bound_s = fleet_bound_s(env)
-    else:
-        setup = search_setup(env)
-        horizon_s = setup.horizon_s
-        bound_s = stone_reference(setup, np.array([0.0, horizon_s])).mean_time_lower_bound_s
+    horizon_s, bound_s = entry_bound_s(env, fleet)
     timing["bound"] = time.perf_counter() - mark
     mark = time.perf_counter()
     load = load_team if fleet else load_policy
@@ -218,15 +180,15 @@ def _run_task(task: _Task) -> ScenarioRun:
     envs = {spec: env for spec in task.policies}
     v1 = [spec for spec in task.policies if reads_traits(spec)]
     if v1:
-        env_v1 = _make_env(instance, len(task.seeds), task.cloud_particles, traits=True)
+        env_v1 = entry_env(instance, len(task.seeds), task.cloud_particles, traits=True)
         envs.update(dict.fromkeys(v1, env_v1))
     loaded = {names[spec]: (load(spec, envs[spec]), envs[spec]) for spec in task.policies}
     timing["load"] = time.perf_counter() - mark
     restricted, found, episodes_s = {}, {}, {}
     for name, (policy, policy_env) in loaded.items():
         outcome = run_episodes(policy_env, policy, task.seeds)
-        restricted[name] = _restricted_h(outcome, horizon_s, fleet)
-        found[name] = np.isfinite(outcome.all_found_s) if fleet else outcome.found.copy()
+        restricted[name] = restricted_h(outcome, horizon_s, fleet)
+        found[name] = found_every_target(outcome, fleet)
         episodes_s[name] = outcome.wall_s
     timing["episodes"] = episodes_s
     entry = task.entry
@@ -250,7 +212,7 @@ def _check_models(suite: Suite, specs: Sequence[str]) -> None:
     for entry in by_size.values():
         load = load_team if suite.fleet else load_policy
         for spec in models:
-            env = _make_env(entry.instance, 1, 500, reads_traits(spec))
+            env = entry_env(entry.instance, 1, 500, reads_traits(spec))
             try:
                 load(spec, env)
             except ValueError as exc:

@@ -24,7 +24,6 @@ draw from a pool of scenes whose clouds are drifted ahead of need:
 from __future__ import annotations
 
 import multiprocessing
-from collections.abc import Iterator
 from concurrent.futures import Future, ProcessPoolExecutor
 from dataclasses import dataclass, field
 from typing import Any
@@ -81,8 +80,10 @@ def scene_engine(instance: Instance, config: EnvConfig) -> SearchEngine:
     return make_engine(instance.scenario, config, 1, env.devices, env.n_targets)
 
 
-def _drift(generator: GeneratorConfig, seed: int, fleet: bool, config: EnvConfig) -> int:
-    """A worker's task: the instance of ``seed`` drifted into the disk cache."""
+def _drift(task: tuple[GeneratorConfig, int, bool, EnvConfig]) -> int:
+    """A worker's task (generator, seed, fleet, config): the seed's instance drifted into the
+    disk cache."""
+    generator, seed, fleet, config = task
     scene_engine(train_instance(seed, generator, fleet), config)
     return seed
 
@@ -132,14 +133,13 @@ class ScenePool:
             self.scenes = [self._scene(seed) for seed in seeds]
         else:
             with ProcessPoolExecutor(self.workers, mp_context=_SPAWN) as first:
-                drifted = first.map(_drift, *self._drift_args(seeds))
+                drifted = first.map(_drift, [self._task(seed) for seed in seeds])
                 self.scenes = [self._scene(seed) for seed in drifted]
         self._background: ProcessPoolExecutor | None = None
         self._queued: list[tuple[int, Future | None]] = []
 
-    def _drift_args(self, seeds: list[int]) -> Iterator[list[Any]]:
-        n = len(seeds)
-        return iter([[self.generator] * n, seeds, [self.fleet] * n, [self.config] * n])
+    def _task(self, seed: int) -> tuple[GeneratorConfig, int, bool, EnvConfig]:
+        return self.generator, seed, self.fleet, self.config
 
     def _scene(self, seed: int) -> Scene:
         instance = train_instance(seed, self.generator, self.fleet)
@@ -161,6 +161,7 @@ class ScenePool:
         scene = idle[int(rng.integers(len(idle)))]
         scene.busy = True
         return scene
+
     def refresh(self) -> None:
         """Replace the ``refresh_per_rollout`` oldest idle scenes by the next train seeds."""
         if self.refresh_per_rollout == 0:
@@ -170,11 +171,9 @@ class ScenePool:
         while len(self._queued) < self.refresh_per_rollout + _AHEAD:
             seed = self._next_seed
             self._next_seed += 1
-            args = [a[0] for a in self._drift_args([seed])]
             background = self._background
-            self._queued.append((seed, None if background is None else background.submit(
-                _drift, *args
-            )))  # fmt: skip
+            future = None if background is None else background.submit(_drift, self._task(seed))
+            self._queued.append((seed, future))
         old = [s for s in self.scenes if not s.busy][: self.refresh_per_rollout]
         for scene in old:
             seed, future = self._queued.pop(0)

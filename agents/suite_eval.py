@@ -28,13 +28,11 @@ from stable_baselines3.common.callbacks import BaseCallback
 from baselines.base import search_setup
 from subsearch_env.atomic import write_bytes
 from subsearch_env.config import ConfigError
-from subsearch_env.envs import SubSearchVectorEnv
-from subsearch_env.envs.search_env import v1_config
 from subsearch_env.envs.suites import load_suite
 
-from .bounds import fleet_bound_s, stone_reference
 from .callbacks import save_atomic
 from .cells import CellGeometry
+from .entries import entry_bound_s, entry_env, found_every_target, restricted_h
 
 __all__ = ["SuiteEval", "SuiteScenes", "read_val_history", "suite_score"]
 
@@ -42,14 +40,15 @@ __all__ = ["SuiteEval", "SuiteScenes", "read_val_history", "suite_score"]
 @dataclass(frozen=True, eq=False)
 class _Entry:
     id: str
-    env: SubSearchVectorEnv
+    env: Any  # the single-device vector env, or the fleet env
     geometry: CellGeometry
     horizon_s: float
     bound_h: float
 
 
 class SuiteScenes:
-    """A suite's single-device entries, each an env of ``episodes`` episodes with its bound."""
+    """A suite's entries, each its env of ``episodes`` episodes (:func:`.entries.entry_env`)
+    with its horizon and bound."""
 
     def __init__(
         self, suite: str, episodes: int, cloud_particles: int = 20000, traits: bool = True
@@ -59,38 +58,10 @@ class SuiteScenes:
         self.fleet = loaded.fleet
         self.entries: list[_Entry] = []
         for entry in loaded.entries:
-            instance = entry.instance
-            if self.fleet:
-                self.entries.append(_fleet_entry(entry.id, instance, cloud_particles, traits))
-                continue
-            config = {"device": instance.env.device, "cloud_particles": cloud_particles}
-            env = SubSearchVectorEnv(
-                episodes, instance.scenario, **(v1_config(config) if traits else config)
-            )
-            setup = search_setup(env)
-            bound = stone_reference(setup, np.array([0.0, setup.horizon_s]))
-            self.entries.append(_Entry(
-                entry.id, env, CellGeometry.of(setup), setup.horizon_s,
-                bound.mean_time_lower_bound_s / 3600.0,
-            ))  # fmt: skip
-
-
-def _fleet_entry(entry_id: str, instance: Any, cloud_particles: int, traits: bool) -> _Entry:
-    """A fleet entry: its multi-device env (teammates in fixed slots with the traits), its
-    bound on the time to find every target and its horizon, the latest device's."""
-    from subsearch_env.envs.multi_env import MultiSearchEnv
-    from subsearch_env.envs.types import FLEET_SLOTS
-
-
-    observation = {"device_traits": True, "teammate_slots": FLEET_SLOTS} if traits else {}
-    env = MultiSearchEnv(
-        instance.scenario, instance.env.devices, instance.env.n_targets,
-        cloud_particles=cloud_particles, observation=observation,
-    )  # fmt: skip
-    engine = env.engine
-    horizon_s = max(search_setup(engine, agent=a).horizon_s for a in range(engine.n_agents))
-    geometry = CellGeometry.of(search_setup(engine, agent=0))
-    return _Entry(entry_id, env, geometry, horizon_s, fleet_bound_s(env) / 3600.0)
+            env = entry_env(entry.instance, episodes, cloud_particles, traits)
+            horizon_s, bound_s = entry_bound_s(env, self.fleet)
+            geometry = CellGeometry.of(search_setup(env.engine, agent=0))
+            self.entries.append(_Entry(entry.id, env, geometry, horizon_s, bound_s / 3600.0))
 
 
 def suite_score(policy: Any, scenes: SuiteScenes) -> dict[str, float]:
@@ -101,13 +72,10 @@ def suite_score(policy: Any, scenes: SuiteScenes) -> dict[str, float]:
     for entry in scenes.entries:
         policy.bind(entry.geometry)
         outcome = run_episodes(entry.env, policy, scenes.seeds)
-        times_s = outcome.all_found_s if scenes.fleet else np.where(
-            outcome.found, outcome.time_s, np.inf
-        )
-        hours = np.minimum(times_s, entry.horizon_s) / 3600.0
+        hours = restricted_h(outcome, entry.horizon_s, scenes.fleet)
         ratios.append(float(hours.mean()) / entry.bound_h)
         restricted.append(hours)
-        found.append(outcome.found)
+        found.append(found_every_target(outcome, scenes.fleet))
     return {
         "geomean_ratio_to_bound": float(np.exp(np.mean(np.log(ratios)))),
         "mean_restricted_h": float(np.mean(restricted)),

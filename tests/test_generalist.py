@@ -162,12 +162,22 @@ def test_val_score_of_a_policy_is_the_benchmarks_headline(tmp_path: Path) -> Non
             self.geometry = geometry
 
         def predict(self, obs, state=None, episode_start=None, deterministic=False):  # noqa: ANN001, ANN202
-            return np.zeros((obs.shape[0], 2), dtype=np.float32), state
+            return np.zeros((*np.shape(obs)[:-1], 2), dtype=np.float32), state
 
     score = suite_score(Still(), scenes)
     ratios = [e.horizon_s / 3600.0 / e.bound_h for e in scenes.entries]  # never found
     assert score["found_fraction"] == 0.0
     assert score["geomean_ratio_to_bound"] == pytest.approx(math.sqrt(ratios[0] * ratios[1]))
+    fleet_data = yaml.safe_load(suite_path("val-fleet").read_text())
+    fleet_data["entries"] = fleet_data["entries"][:1]
+    (tmp_path / "fleet.yaml").write_text(yaml.safe_dump(fleet_data))
+    fleet = SuiteScenes(str(tmp_path / "fleet.yaml"), 1, PARTICLES)
+    assert fleet.fleet and fleet.entries[0].bound_h > 0.0
+    fleet_score = suite_score(Still(), fleet)
+    assert fleet_score["found_fraction"] == 0.0
+    assert fleet_score["geomean_ratio_to_bound"] == pytest.approx(
+        fleet.entries[0].horizon_s / 3600.0 / fleet.entries[0].bound_h
+    )
     bad = tmp_path / "val_history.json"
     bad.write_text('[{"timesteps": 1}]')
     with pytest.raises(ConfigError, match="corrupt validation history"):
