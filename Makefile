@@ -11,7 +11,7 @@ WARM := $(VENV)/.warm
 $(STAMP): pyproject.toml
 	test -x $(PY) || python3 -m venv $(VENV)
 	$(PY) -m pip install -q torch==2.13.0
-	$(PY) -m pip install -q -e ".[dev]"
+	$(PY) -m pip install -q -e ".[dev,rllib]"
 	touch $(STAMP)
 
 # Compiles the numba kernels once with a progress line (minutes cold; numba's cache keeps

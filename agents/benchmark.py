@@ -64,7 +64,15 @@ from .leaderboard import (
     worse_scenarios,
 )
 from .leaderboard import write_leaderboard as _write
-from .policies import PPO_PREFIX, load_policy, load_team, policy_names, reads_traits
+from .policies import (
+    MODELS,
+    check_model_spec,
+    is_model,
+    load_policy,
+    load_team,
+    policy_names,
+    reads_traits,
+)
 from .pool import map_in_order
 
 __all__ = [
@@ -110,8 +118,8 @@ class BenchmarkConfig(Config):
         if not self.policies:
             raise ConfigError("policies: must name at least one policy")
         for name in self.policies:
-            if name.startswith(PPO_PREFIX) and not name[len(PPO_PREFIX) :].strip():
-                raise ConfigError(f"policy {name!r}: give the model's path, ppo:PATH")
+            if is_model(name):
+                check_model_spec(name)
         if len(set(self.policies)) != len(self.policies):
             raise ConfigError(f"policies = {list(self.policies)}: names must not repeat")
         policy_names(self.policies)  # two models of one file name: refused
@@ -136,8 +144,8 @@ def _check_names(policies: Sequence[str], fleet: bool) -> None:
     known = MULTI_BASELINES if fleet else BASELINES
     kind = "fleet policy" if fleet else "policy"
     for name in policies:
-        if not name.startswith(PPO_PREFIX) and name not in known:
-            allowed = f"{', '.join(known)} or {PPO_PREFIX}PATH"
+        if not is_model(name) and name not in known:
+            allowed = f"{', '.join(known)}, {MODELS}"
             raise ConfigError(f"policy {name!r}: unknown {kind} (allowed: {allowed})")
 
 
@@ -201,13 +209,9 @@ def _run_task(task: _Task) -> ScenarioRun:
 def _check_models(suite: Suite, specs: Sequence[str]) -> None:
     """Load each model against the suite's spaces (one env of each fleet size, few particles)
     before any scenario runs: a wrong file fails now, in one line."""
-    models = [spec for spec in specs if spec.startswith(PPO_PREFIX)]
+    models = [spec for spec in specs if is_model(spec)]
     if not models:
         return
-    for spec in models:
-        path = Path(spec[len(PPO_PREFIX) :].strip())
-        if not path.is_file():
-            raise FileNotFoundError(f"policy {spec!r}: no such model file {str(path)!r}")
     by_size = {len(e.instance.env.devices): e for e in suite.entries}  # 0: single device
     for entry in by_size.values():
         load = load_team if suite.fleet else load_policy
@@ -268,7 +272,7 @@ def run_benchmark(
     _check_models(suite, order)
     seeds = tuple(suite.episode_seed + k for k in range(config.episodes))
     tasks = [_Task(entry, order, seeds, config.cloud_particles) for entry in suite.entries]
-    torch_threads = any(spec.startswith(PPO_PREFIX) for spec in order)
+    torch_threads = any(is_model(spec) for spec in order)
     workers = min(config.workers, len(tasks))
     with tqdm(total=len(tasks), desc=suite.name, unit="scenario", disable=not progress) as bar:
         runs = map_in_order(_run_task, tasks, workers, bar, torch_threads)

@@ -69,7 +69,16 @@ from subsearch_env.search.stone import StoneBound
 
 from .bounds import stone_reference
 from .cloud_file import cloud_env, given_cloud
-from .policies import PPO_PREFIX, load_policy, load_team, policy_names, reads_traits, short_name
+from .policies import (
+    MODELS,
+    check_model_spec,
+    is_model,
+    load_policy,
+    load_team,
+    policy_names,
+    reads_traits,
+    short_name,
+)
 from .reports import (
     FLEET_OUTPUT_FILES,
     FLEET_SCHEMA,
@@ -131,11 +140,10 @@ class EvaluationConfig(Config):
     def validate(self) -> None:
         if not self.policies:
             raise ConfigError("policies: must name at least one policy")
-        allowed = f"{', '.join(BASELINES)} or {PPO_PREFIX}PATH"
+        allowed = f"{', '.join(BASELINES)}, {MODELS}"
         for name in self.policies:
-            if name.startswith(PPO_PREFIX):
-                if not name[len(PPO_PREFIX) :].strip():
-                    raise ConfigError(f"policy {name!r}: give the model's path, ppo:PATH")
+            if is_model(name):
+                check_model_spec(name)
             elif name not in BASELINES:
                 raise ConfigError(f"policy {name!r}: unknown policy (allowed: {allowed})")
         if len(set(self.policies)) != len(self.policies):
@@ -295,11 +303,10 @@ class FleetEvaluationConfig(Config):
             raise ConfigError("devices: must name at least one device, e.g. rov,auv,sonar")
         if not self.policies:
             raise ConfigError("policies: must name at least one fleet policy")
-        allowed = f"{', '.join(MULTI_BASELINES)} or {PPO_PREFIX}PATH"
+        allowed = f"{', '.join(MULTI_BASELINES)}, {MODELS}"
         for name in self.policies:
-            if name.startswith(PPO_PREFIX):
-                if not name[len(PPO_PREFIX) :].strip():
-                    raise ConfigError(f"policy {name!r}: give the model's path, ppo:PATH")
+            if is_model(name):
+                check_model_spec(name)
             elif name not in MULTI_BASELINES:
                 raise ConfigError(f"policy {name!r}: unknown fleet policy (allowed: {allowed})")
         if len(set(self.policies)) != len(self.policies):

@@ -1,4 +1,6 @@
-"""Policies by name for the evaluation: a baseline's name, or ``ppo:PATH`` (an SB3 PPO zip).
+"""Policies by name for the evaluation: a baseline's name, ``ppo:PATH`` (an SB3 PPO zip) or
+``rllib:DIR`` (an RLlib checkpoint of ``subsearch train --backend rllib``, or its run directory:
+:mod:`agents.rllib_policy`, read weights-only too).
 
 A model is read weights-only (:func:`agents.model_files.load_weights_only`: nothing in the zip
 is unpickled, its layout is verified, its spaces must be the env's) before any episode runs, so
@@ -17,8 +19,14 @@ from baselines.base import search_setup
 from subsearch_env.config import ConfigError
 from subsearch_env.envs import SubSearchVectorEnv
 
+from .rllib_policy import RLLIB_PREFIX
+
 __all__ = [
+    "MODELS",
     "PPO_PREFIX",
+    "RLLIB_PREFIX",
+    "check_model_spec",
+    "is_model",
     "load_policy",
     "load_team",
     "policy_names",
@@ -27,30 +35,57 @@ __all__ = [
 ]
 
 PPO_PREFIX = "ppo:"
+MODELS = f"{PPO_PREFIX}PATH or {RLLIB_PREFIX}DIR"  # how a model is named, for error messages
+
+
+def is_model(spec: str) -> bool:
+    """Whether ``spec`` names a trained model (``ppo:PATH`` or ``rllib:DIR``), not a baseline."""
+    return spec.startswith((PPO_PREFIX, RLLIB_PREFIX))
+
+
+def check_model_spec(spec: str) -> None:
+    """A model's spec must name a path: ConfigError for a bare ``ppo:`` or ``rllib:``."""
+    prefix = PPO_PREFIX if spec.startswith(PPO_PREFIX) else RLLIB_PREFIX
+    if not spec[len(prefix) :].strip():
+        kind = "model's path, ppo:PATH" if prefix == PPO_PREFIX else "checkpoint, rllib:DIR"
+        raise ConfigError(f"policy {spec!r}: give the {kind}")
+
+
+def _rllib(spec: str, observation_space: Any, cells: Any = None) -> Policy:
+    from .rllib_policy import load_rllib_policy
+
+    return load_rllib_policy(spec, observation_space, cells)
 
 
 def load_policy(name: str, env: SubSearchVectorEnv, seed: int = 0) -> Policy:
-    """A baseline by name, or ``ppo:PATH``: an SB3 PPO model, checked against the env."""
-    if not name.startswith(PPO_PREFIX):
+    """A baseline by name, or a model (``ppo:PATH``, ``rllib:DIR``) checked against the env."""
+    if not is_model(name):
         return make_policy(name, env, seed=seed)
     from dataclasses import asdict
 
     from .cells import CellGeometry
 
     # a cell policy's cells are this env's observation's
-    cells = asdict(CellGeometry.of(search_setup(env)))
+    geometry = CellGeometry.of(search_setup(env))
+    if name.startswith(RLLIB_PREFIX):
+        return _rllib(name, env.single_observation_space, geometry)
+    cells = asdict(geometry)
     return _load_ppo(name, env.single_observation_space, env.single_action_space, cells)
 
 
 def load_team(name: str, env: Any) -> dict[str, Policy]:
-    """A fleet baseline by name (:func:`baselines.multi.make_team`), or ``ppo:PATH``: one SB3
-    model shared by every agent, checked against the env (a multi_search_v0 ParallelEnv)."""
+    """A fleet baseline by name (:func:`baselines.multi.make_team`), or a model (``ppo:PATH``,
+    ``rllib:DIR``) shared by every agent, checked against the env (a multi_search_v0
+    ParallelEnv)."""
     from baselines.multi import make_team
 
-    if not name.startswith(PPO_PREFIX):
+    if not is_model(name):
         return make_team(name, env)
     agent = env.possible_agents[0]
-    model = _load_ppo(name, env.observation_space(agent), env.action_space(agent))
+    if name.startswith(RLLIB_PREFIX):
+        model = _rllib(name, env.observation_space(agent))
+    else:
+        model = _load_ppo(name, env.observation_space(agent), env.action_space(agent))
     return dict.fromkeys(env.possible_agents, model)
 
 
@@ -58,7 +93,14 @@ def reads_traits(spec: str) -> bool:
     """Whether the policy ``spec`` reads SubSearch-v1's observation (the device's traits; in
     a fleet, teammates in :data:`~subsearch_env.envs.types.FLEET_SLOTS` slots): a model
     ``ppo:PATH`` whose declared observation has that length (its zip's JSON is read, nothing
-    unpickled); a baseline reads either."""
+    unpickled; an RLlib checkpoint's ``policy.json``); a baseline reads either."""
+    if spec.startswith(RLLIB_PREFIX):
+        from .rllib_policy import policy_dir, read_policy_json
+
+        try:
+            return bool(read_policy_json(policy_dir(spec), spec).get("traits"))
+        except (OSError, ValueError):
+            return False  # the loader says so, in its one line
     if not spec.startswith(PPO_PREFIX):
         return False
     from subsearch_env.envs.types import FLEET_SLOTS, ObservationConfig, ObsLayout
@@ -82,10 +124,12 @@ def reads_traits(spec: str) -> bool:
 
 def short_name(policy: str) -> str:
     """A policy's name in every report (JSON keys, tables, plots): the spec as given, a model's
-    path reduced to its file name (``ppo:runs/a/model.zip`` -> ``ppo:model.zip``)."""
-    if not policy.startswith(PPO_PREFIX):
+    path reduced to its file name (``ppo:runs/a/model.zip`` -> ``ppo:model.zip``, an RLlib
+    checkpoint to its directory's name)."""
+    if not is_model(policy):
         return policy
-    return PPO_PREFIX + Path(policy[len(PPO_PREFIX) :].strip()).name
+    prefix = PPO_PREFIX if policy.startswith(PPO_PREFIX) else RLLIB_PREFIX
+    return prefix + Path(policy[len(prefix) :].strip()).name
 
 
 def policy_names(policies: Sequence[str]) -> dict[str, str]:

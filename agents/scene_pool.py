@@ -107,9 +107,10 @@ class Scene:
 @dataclass(eq=False)
 class ScenePool:
     """``size`` scenes of the generator's train instances, refreshed ahead of need (module
-    docstring). ``first_seed`` >= TRAIN_SEEDS_FROM; ``fleet``: the generator's fleet
-    instances; ``workers`` processes drift the first pool (0: this process drifts every
-    scene, the refreshes too)."""
+    docstring). ``first_seed`` >= TRAIN_SEEDS_FROM, the seeds ``stride`` apart (pools that
+    share the train seeds between them); ``fleet``: the generator's fleet instances;
+    ``workers`` processes drift the first pool (0: this process drifts every scene, the
+    refreshes too)."""
 
     generator: GeneratorConfig
     config: EnvConfig
@@ -119,6 +120,7 @@ class ScenePool:
     workers: int = 2
     teacher: str = "planner"
     fleet: bool = False
+    stride: int = 1
     scenes: list[Scene] = field(default_factory=list)
 
     def __post_init__(self) -> None:
@@ -127,8 +129,8 @@ class ScenePool:
         if self.teacher not in TEACHERS:
             raise ConfigError(f"ppo.teacher = {self.teacher!r}: must be one of {TEACHERS}")
         self.config = scene_config(self.config, self.fleet)
-        self._next_seed = self.first_seed + self.size
-        seeds = list(range(self.first_seed, self._next_seed))
+        self._next_seed = self.first_seed + self.size * self.stride
+        seeds = list(range(self.first_seed, self._next_seed, self.stride))
         if self.workers == 0:  # in this process: small pools (tests)
             self.scenes = [self._scene(seed) for seed in seeds]
         else:
@@ -170,7 +172,7 @@ class ScenePool:
             self._background = ProcessPoolExecutor(1, mp_context=_SPAWN)
         while len(self._queued) < self.refresh_per_rollout + _AHEAD:
             seed = self._next_seed
-            self._next_seed += 1
+            self._next_seed += self.stride
             background = self._background
             future = None if background is None else background.submit(_drift, self._task(seed))
             self._queued.append((seed, future))

@@ -37,10 +37,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--policy",
         required=True,
         metavar="NAME[,NAME...]",
-        help=f"policies to rank: {', '.join(BASELINES)} or ppo:PATH (an SB3 PPO zip, read "
-        "weights-only: see below); greedy is always run, as the reference of the paired "
-        f"statistics. On a fleet suite: {', '.join(MULTI_BASELINES)} or ppo:PATH, the "
-        "reference circular_rings",
+        help=f"policies to rank: {', '.join(BASELINES)}, ppo:PATH (an SB3 PPO zip, read "
+        "weights-only: see below) or rllib:DIR (an RLlib checkpoint of subsearch train "
+        "--backend rllib, read weights-only); greedy is always run, as the reference of the "
+        f"paired statistics. On a fleet suite: {', '.join(MULTI_BASELINES)}, ppo:PATH or "
+        "rllib:DIR, the reference circular_rings",
     )
     parser.add_argument(
         "--episodes", type=positive_int, default=20, help="episodes per scenario and policy"

@@ -51,7 +51,9 @@ TRUST_NOTE = (
     "weights-only: nothing in the zip is unpickled; its policy class must be one of this "
     "project's, its layout and spaces are checked against the env, and policy.pth is read by "
     "torch.load(weights_only=True). Still trusted: torch's weights-only loader and the "
-    "weights themselves (a foreign model can search badly, not run code)."
+    "weights themselves (a foreign model can search badly, not run code). rllib:DIR reads "
+    "only the checkpoint's policy.json and policy.npz (numpy, no pickles allowed), never "
+    "RLlib's own pickled files beside them."
 )
 
 
@@ -62,10 +64,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--policy",
         required=True,
         metavar="NAME[,NAME...]",
-        help=f"policies to compare: {', '.join(BASELINES)} or ppo:PATH (an SB3 PPO zip, read "
-        "weights-only: see below); circular is always run, as the reference of the paired "
-        "differences. With --devices: "
-        f"fleet policies, {', '.join(MULTI_BASELINES)} or ppo:PATH (a shared-policy model)",
+        help=f"policies to compare: {', '.join(BASELINES)}, ppo:PATH (an SB3 PPO zip, read "
+        "weights-only: see below) or rllib:DIR (a checkpoint of subsearch train --backend "
+        "rllib, or its run directory: the newest); circular is always run, as the reference "
+        f"of the paired differences. With --devices: fleet policies, "
+        f"{', '.join(MULTI_BASELINES)}, ppo:PATH or rllib:DIR (a shared-policy model)",
     )
     parser.add_argument("--scenario", default="ionian", help="shipped scenario name or YAML path")
     parser.add_argument("--device", default=None, help="search device (default: rov)")
@@ -113,7 +116,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Evaluate and write the results; 0 on success, 2 (message on stderr) for bad input."""
-    if "ppo:" in args.policy:
+    if "ppo:" in args.policy or "rllib:" in args.policy:
         _one_torch_thread()
     if args.device is None and args.devices is None:
         _searcher_from_instance(args)
