@@ -15,10 +15,16 @@ __all__ = ["add_arguments", "run"]
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """The options of ``subsearch demo``."""
-    parser.add_argument("--out", type=output_dir, default="runs/demo")
-    parser.add_argument("--particles", type=positive_int, default=100_000)
-    parser.add_argument("--episodes", type=positive_int, default=500)
-    parser.add_argument("--seed", type=seed, default=0)
+    parser.add_argument("--out", type=output_dir, default="runs/demo", help="output folder")
+    parser.add_argument(
+        "--particles", type=positive_int, default=100_000, help="particles of the drift map"
+    )
+    parser.add_argument(
+        "--episodes", type=positive_int, default=500, help="evaluation episodes per policy"
+    )
+    parser.add_argument(
+        "--seed", type=seed, default=0, help="the drift's seed; episode k is seeded seed + k"
+    )
 
 
 def run(args: argparse.Namespace) -> int:

@@ -21,10 +21,14 @@ __all__ = ["add_arguments", "run"]
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """The options of ``subsearch drift``."""
     parser.add_argument("--scenario", default="ionian", help="shipped scenario name or YAML path")
-    parser.add_argument("--particles", type=positive_int, default=100_000)
-    parser.add_argument("--seed", type=seed, default=0)
+    parser.add_argument(
+        "--particles", type=positive_int, default=100_000, help="Monte Carlo particles"
+    )
+    parser.add_argument("--seed", type=seed, default=0, help="the Monte Carlo's seed")
     parser.add_argument("--trajectories", type=int, default=12, help="tracks kept for the map")
-    parser.add_argument("--out", type=writable_dir, required=True)
+    parser.add_argument(
+        "--out", type=writable_dir, required=True, help="folder for cloud.npz and the map"
+    )
 
 
 def run(args: argparse.Namespace) -> int:

@@ -18,12 +18,15 @@ from collections.abc import Iterator
 import numpy as np
 from numba.core.dispatcher import Dispatcher
 
-__all__ = ["warm_kernels"]
+__all__ = ["COLD_COMPILE", "compile_if_cold", "warm_kernels"]
 
 _PACKAGE = __package__ or "subsearch_env"  # also when run as __main__
 _PARTICLES = 200  # enough for a cloud, a belief and a few searching steps; types are all
 # that matters to the compiler, and they do not depend on the size
 _SAY_AFTER_S = 3.0  # loading every kernel from the cache takes ~1 s on 2 cores
+# an empty cache's compile of the drift and env kernels: 101 s on 2 quiet cores, up to ~4 min
+# on loaded ones (docs/benchmarks.md, "Compiling the kernels")
+COLD_COMPILE = "about 2 min on 2 cores"
 
 
 def _package_kernels() -> Iterator[Dispatcher]:
@@ -81,6 +84,28 @@ def _run_kernels() -> None:
     vector.reset(seed=0)
     for _ in range(4):
         vector.step(rng.uniform(-1.0, 1.0, (2, 2)))
+
+
+def _cached_kernels() -> list[Dispatcher]:
+    """The package's kernels that numba caches on disk (none where the JIT is disabled)."""
+    from . import drift, envs  # noqa: F401 - import the kernel modules, compiling nothing yet
+
+    return [k for k in _package_kernels() if hasattr(getattr(k, "_cache", None), "_impl")]
+
+
+def compile_if_cold() -> float | None:
+    """Where numba's cache of the kernels is empty or stale, compile them now, saying so in one
+    stderr line with the time it took; returns those seconds, or None (nothing said) when the
+    cache is warm, so that a first run does not sit silent for minutes."""
+    kernels = _cached_kernels()
+    if not kernels or not _cache_looks_stale(kernels):
+        return None
+    print(f"compiling the kernels once ({COLD_COMPILE})...", end="", file=sys.stderr, flush=True)
+    start = time.perf_counter()
+    _run_kernels()
+    elapsed_s = time.perf_counter() - start
+    print(f" done in {elapsed_s:.0f} s", file=sys.stderr, flush=True)
+    return elapsed_s
 
 
 def warm_kernels(progress: bool = True) -> float:
