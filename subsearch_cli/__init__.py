@@ -21,8 +21,14 @@ from subsearch_env.search import devices_cli
 from . import benchmark, demo, drift, evaluate, scenario, train
 from .args import positive_int, writable_dir
 
-__all__ = ["EXIT_BROKEN_PIPE", "HelpFormatter", "build_parser", "main", "positive_int",
-           "writable_dir"]
+__all__ = [
+    "EXIT_BROKEN_PIPE",
+    "HelpFormatter",
+    "build_parser",
+    "main",
+    "positive_int",
+    "writable_dir",
+]
 
 EXIT_BROKEN_PIPE = 141  # the shell's status for a writer killed by SIGPIPE (128 + 13)
 
