@@ -12,7 +12,7 @@ import yaml
 
 from subsearch_env.config import ConfigError, from_mapping
 from subsearch_env.search import devices_cli
-from subsearch_env.search.devices import DeviceCatalogue, get_device, load_devices
+from subsearch_env.search.devices import CRITERIA, DeviceCatalogue, get_device, load_devices
 
 SHIPPED = resources.files("subsearch_env") / "configs" / "devices.yaml"
 
@@ -186,8 +186,8 @@ def test_cli_scores_a_csv_matrix_in_any_column_order(tmp_path, capsys):
         ),
         (
             "device,purchase_cost_usd,maintenance_cost_usd_per_year,availability,sar_efficiency,"
-            "environment_perception\nx,1,1,0.9,0.5,0.5\ny,2,2,0.9,0.6,0.6\n",
-            "criterion availability: zero spread",
+            "environment_perception\nx,1,1,0.9,0.5,0.5\ny,1,1,0.9,0.5,0.5\n",
+            "zero spread on every one",
         ),
         (
             "device,purchase_cost_usd,maintenance_cost_usd_per_year,availability,sar_efficiency,"
@@ -207,3 +207,25 @@ def test_cli_reports_a_bad_matrix(tmp_path, capsys, text, message):
 def test_cli_reports_a_missing_file(tmp_path, capsys):
     code, _, err = _cli(capsys, "--matrix", str(tmp_path / "none.csv"))
     assert code == 2 and "cannot read" in err
+
+
+def test_cli_ranks_the_papers_table_2_and_warns_of_its_flat_availability(tmp_path, capsys):
+    """Table 2 (sonar, ROV, AUV; availability 0.3333 each) ranks, availability weighed 0."""
+    fields = [c.field for c in CRITERIA]
+    table_2 = {
+        "sonar": (0.0074, 0.0074, 0.3333, 0.3019, 0.34),
+        "rov": (0.2481, 0.2481, 0.3333, 0.3396, 0.32),
+        "auv": (0.7444, 0.7444, 0.3333, 0.3585, 0.34),
+    }
+    rows = [",".join(["device", *fields])]
+    rows += [",".join([name, *map(str, values)]) for name, values in table_2.items()]
+    path = tmp_path / "table_2.csv"
+    path.write_text("\n".join(rows) + "\n")
+    code, out, err = _cli(capsys, "--matrix", str(path), "--json")
+    assert code == 0
+    assert err.startswith("subsearch devices: warning: criterion availability: zero spread")
+    assert err.count("\n") == 1
+    data = json.loads(out)
+    weights = {c["name"]: c["weight"] for c in data["criteria"]}
+    assert weights["availability"] == 0.0 and sum(weights.values()) == pytest.approx(1.0)
+    assert sorted(data["ranking"]) == sorted(table_2)

@@ -8,7 +8,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from subsearch_env.search.devices import CRITERIA, load_devices, rank_devices
-from subsearch_env.search.topsis import ewm_topsis
+from subsearch_env.search.topsis import ZeroSpreadWarning, ewm_topsis
 
 # Table 2 as printed: rows sonar, ROV, AUV; columns C_i1..C_i5 (C_i5 has two decimals)
 TABLE_2 = {
@@ -100,7 +100,7 @@ def test_result_is_invariant_to_the_units_and_origin_of_a_criterion(rows, scale,
         ([[1.0, np.nan], [3.0, 4.0]], [True, True], r"matrix\[A1, C2\] = nan: must be finite"),
         ([[1.0, np.inf], [3.0, 4.0]], [True, True], "must be finite"),
         ([[1.0, -2.0], [3.0, 4.0]], [True, True], r"\[A1, C2\] = -2.0: must be >= 0"),
-        ([[1.0, 2.0], [3.0, 2.0]], [True, True], "criterion C2: zero spread"),
+        ([[1.0, 2.0], [1.0, 2.0]], [True, True], "criteria C1, C2: zero spread on every one"),
     ],
 )
 def test_bad_decision_matrices_are_refused(matrix, benefit, message):
@@ -113,3 +113,22 @@ def test_names_must_match_the_matrix():
         ewm_topsis([[1.0], [2.0]], [True], alternatives=["a"])
     with pytest.raises(ValueError, match="unknown"):
         ewm_topsis([[1.0], [2.0]], [True]).rank("nope")
+
+
+def test_a_criterion_of_zero_spread_is_weighed_zero_with_a_warning():
+    """The paper's own Table 2: availability is 0.3333 for all three devices."""
+    matrix = np.array(list(TABLE_2.values()))
+    benefit = [c.benefit for c in CRITERIA]
+    names = [c.field for c in CRITERIA]
+    with pytest.warns(ZeroSpreadWarning, match="criterion availability: zero spread") as caught:
+        result = ewm_topsis(matrix, benefit, tuple(TABLE_2), names)
+    assert len(caught) == 1
+    flat = names.index("availability")
+    assert result.weights[flat] == 0.0 and result.entropy[flat] == 1.0
+    assert result.weights.sum() == pytest.approx(1.0)
+    # the other criteria as if the flat one were not there
+    kept = [j for j in range(len(names)) if j != flat]
+    alone = ewm_topsis(matrix[:, kept], [benefit[j] for j in kept])
+    np.testing.assert_allclose(result.weights[kept], alone.weights, rtol=1e-12)
+    np.testing.assert_allclose(result.closeness, alone.closeness, rtol=1e-12)
+    assert set(result.ranking) == set(TABLE_2)

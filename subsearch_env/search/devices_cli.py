@@ -2,7 +2,8 @@
 
 By default it scores the shipped catalogue (``configs/devices.yaml``). ``--matrix FILE`` scores
 a decision matrix of your own instead: a CSV whose header is ``device`` followed by the five
-criteria of :data:`~.devices.CRITERIA` (any order), one row per device, raw values >= 0.
+criteria of :data:`~.devices.CRITERIA` (any order), one row per device, raw values >= 0. A
+criterion on which every device scores alike is weighed 0, with a one-line warning.
 """
 
 from __future__ import annotations
@@ -11,6 +12,7 @@ import argparse
 import csv
 import json
 import sys
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -111,9 +113,13 @@ def _as_table(result: TopsisResult) -> str:
 def run(args: argparse.Namespace) -> int:
     """Print the ranking; 0 on success, 2 (with a message on stderr) for a bad input file."""
     try:
-        result = rank_devices() if args.matrix is None else rank_matrix_file(args.matrix)
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            result = rank_devices() if args.matrix is None else rank_matrix_file(args.matrix)
     except (ConfigError, ValueError) as exc:
         print(f"subsearch devices: error: {exc}", file=sys.stderr)
         return 2
+    for warning in caught:  # a criterion left out, say: one line each
+        print(f"subsearch devices: warning: {warning.message}", file=sys.stderr)
     print(json.dumps(_as_json(result), indent=2) if args.json else _as_table(result))
     return 0

@@ -16,10 +16,15 @@ For a decision matrix C (m alternatives x n criteria), step by step:
    C+_i = sqrt(sum_j P_j (Z_ij - X+_j)^2) and C-_i = sqrt(sum_j P_j (Z_ij - X-_j)^2), with the
    weights inside the square as Algorithm 1 writes them.
 6. Relative closeness R_i = C-_i / (C-_i + C+_i); the larger, the better.
+
+A criterion on which every alternative scores alike (zero spread, max = min) carries no
+information: its Z is 1 for every alternative (all at its best), its entropy 1, its weight 0,
+and it is left out with a :class:`ZeroSpreadWarning`. At least one criterion must spread.
 """
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -27,7 +32,11 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.special import xlogy
 
-__all__ = ["TopsisResult", "ewm_topsis"]
+__all__ = ["TopsisResult", "ZeroSpreadWarning", "ewm_topsis"]
+
+
+class ZeroSpreadWarning(UserWarning):
+    """A criterion on which every alternative scores alike: weighed 0, left out."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -95,17 +104,25 @@ def ewm_topsis(
         raise ValueError(f"decision matrix[{names[i]}, {labels[j]}] = {c[i, j]}: must be >= 0")
     lo, hi = c.min(axis=0), c.max(axis=0)
     flat = hi == lo
-    if flat.any():
-        j = int(np.argmax(flat))
+    if flat.all():
         raise ValueError(
-            f"criterion {labels[j]}: zero spread (every alternative scores {lo[j]}); "
-            "min-max normalisation needs max > min"
+            f"criteria {', '.join(labels)}: zero spread on every one (each alternative scores "
+            "alike); at least one criterion must separate the alternatives"
+        )
+    for j in np.flatnonzero(flat):
+        warnings.warn(
+            f"criterion {labels[j]}: zero spread (every alternative scores {lo[j]:g}); it "
+            "separates nothing, so it is weighed 0",
+            ZeroSpreadWarning,
+            stacklevel=2,
         )
 
     is_benefit = np.array(flags)
-    z = np.where(is_benefit, c - lo, hi - c) / (hi - lo)  # step 1
+    spread = np.where(flat, 1.0, hi - lo)
+    z = np.where(flat, 1.0, np.where(is_benefit, c - lo, hi - c) / spread)  # step 1
     p = z / z.sum(axis=0)
     entropy = -xlogy(p, p).sum(axis=0) / np.log(m)  # step 2, 0 ln 0 = 0
+    entropy[flat] = 1.0  # p = 1/m exactly: no information, whatever the rounding
     weights = (1.0 - entropy) / (1.0 - entropy).sum()  # step 3
     d_plus = np.sqrt((weights * (z - 1.0) ** 2).sum(axis=1))  # step 4, X+ = 1
     d_minus = np.sqrt((weights * z**2).sum(axis=1))  # step 5, X- = 0
