@@ -64,7 +64,7 @@ from .leaderboard import (
     worse_scenarios,
 )
 from .leaderboard import write_leaderboard as _write
-from .policies import PPO_PREFIX, load_policy, load_team, policy_names, reads_traits
+from .policies import PPO_PREFIX, load_policy, load_team, model_path, policy_names, reads_traits
 from .pool import map_in_order
 
 __all__ = [
@@ -205,7 +205,7 @@ def _check_models(suite: Suite, specs: Sequence[str]) -> None:
     if not models:
         return
     for spec in models:
-        path = Path(spec[len(PPO_PREFIX) :].strip())
+        path = model_path(spec)  # a file, or a shipped model's short name
         if not path.is_file():
             raise FileNotFoundError(f"policy {spec!r}: no such model file {str(path)!r}")
     by_size = {len(e.instance.env.devices): e for e in suite.entries}  # 0: single device

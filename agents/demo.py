@@ -57,10 +57,11 @@ def run_demo(out: Path, *, particles: int = 100_000, episodes: int = 500, seed: 
     result = evaluate(",".join(policies), scenario="ionian", episodes=episodes, seed=seed, out=out)
     report = result.report
     circular = report["policies"]["circular"]["time_to_find_h"]["restricted_mean"]["value"]
+    horizon = list(report["success_times_h"])[-1]  # the horizon's key, the last
     headline = {
         name: {
             "restricted_mean_h": entry["time_to_find_h"]["restricted_mean"]["value"],
-            "found_by_24h": entry["success_rate"]["24h"]["value"],
+            "found_by_horizon": entry["success_rate"][horizon]["value"],
             "vs_circular": entry["time_to_find_h"]["restricted_mean"]["value"] / circular,
         }
         for name, entry in report["policies"].items()
@@ -70,11 +71,15 @@ def run_demo(out: Path, *, particles: int = 100_000, episodes: int = 500, seed: 
         f"\nwrote {out}/: drift.png, cloud.npz, summary.json, devices.json, results.json, "
         "pt.png, summary.md"
     )
-    print("headline (restricted mean time-to-find over the device's horizon; x circular):")
+    horizon_h = report["horizon_h"]
+    print(
+        f"headline (restricted mean time-to-find over the device's horizon T = {horizon_h:.1f} h;"
+        " x circular):"
+    )
     for name, figures in headline.items():
         print(
             f"   {short_name(name):>22}: {figures['restricted_mean_h']:5.2f} h "
-            f"({figures['vs_circular']:.2f}x), found by 24 h {figures['found_by_24h']:.0%}"
+            f"({figures['vs_circular']:.2f}x), found by T {figures['found_by_horizon']:.0%}"
         )
     print(f"   {'Stone bound':>22}: >= {bound['mean_time_h']:.2f} h")
     return headline

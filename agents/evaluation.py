@@ -15,13 +15,16 @@ anything with SB3's ``predict``. The statistics are :mod:`.stats`', the files :m
   episodes are found (null when that never happens); and the restricted mean E[min(time, T)],
   unfound episodes counting T, which Stone's bound also bounds. All with 95 % percentile-
   bootstrap intervals (an interval's upper end is null where resamples never reach half).
-- success rate by 24, 48 and 72 h, and P(t), the share of all episodes found by t, on the
-  fixed grid :data:`TIME_GRID_H` (an empirical CDF; censored episodes never count), with
-  pointwise 95 % Wilson intervals.
+- success rate (P(found)) by the horizon T and by 25, 50 and 75 % of it, or by the hours
+  ``at_h`` (``--at 2,4,8``) and T; and P(t), the share of all episodes found by t, on the fixed
+  grid :data:`TIME_GRID_H` (an empirical CDF; censored episodes never count), with pointwise
+  95 % Wilson intervals.
 - mean cost (USD, the env's ``info["cost_usd"]``) at the episode's end.
-- efficiency = int_0^T P dt / int_0^T P* dt, P* Stone's bound for the same prior and device.
+- efficiency = int_0^T P dt / int_0^T P* dt, P* Stone's bound for the same prior and device
+  (:data:`~.reports.EFFICIENCY_NOTE`: P* bounds the expected P, so a sample's interval can
+  pass 1).
 - the paired difference against the circular search: the mean over episodes of the
-  difference in restricted time (hours) and in success by 72 h, with bootstrap intervals from
+  difference in restricted time (hours) and in success by T, with bootstrap intervals from
   resampling episodes (the same resamples for every policy). The circular search is always
   run as the reference.
 
@@ -34,15 +37,17 @@ time for all cells, the nearest holding mass, for an inverse-cube sensor). No pa
 sooner. P* stops growing at T, when the device must stop.
 
 results.json (``schema`` :data:`SCHEMA`): ``command``, ``config`` (an
-:class:`EvaluationConfig`), ``device``, ``horizon_h``, ``time_grid_h``, ``wall_s``;
-``stone_bound``: ``pt``, ``mean_time_h`` (its lower bound on the restricted mean),
-``transit_h``, ``success_rate``; ``analytic_circular``: ``pt`` (eq 15 on the grid),
+:class:`EvaluationConfig`), ``scenario_name``, ``device``, ``horizon_h``, ``success_times_h``
+(the times of ``success_rate`` by key, ``"3.23h"``: hours rounded to two decimals, the horizon
+last), ``time_grid_h``, ``wall_s``; ``stone_bound``: ``pt``, ``mean_time_h`` (its lower bound
+on the restricted mean), ``transit_h``, ``success_rate``; ``analytic_circular``: ``pt`` (eq 15
+on the grid, the probability spread evenly over the d_max circle),
 ``on_station_h``, ``d_max_m``, ``swath_width_m``, ``rings``, ``logistic_fit`` (eq 16 fitted to
 the simulated circular P(t) while it searches: ``a_per_h``, ``b``, ``rmse``); ``policies``,
 the reference first: ``episodes``, ``found``, ``wall_s``, ``time_to_find_h`` (``mean``,
-``median``, ``restricted_mean``), ``success_rate`` (``24h``, ``48h``, ``72h``),
+``median``, ``restricted_mean``), ``success_rate`` (by the keys of ``success_times_h``),
 ``mean_cost_usd``, ``efficiency``, ``pt``, ``pt_ci95`` ([low, high]) and
-``paired_vs_circular`` (``restricted_mean_time_h``, ``success_rate_72h``). Every statistic is
+``paired_vs_circular`` (``restricted_mean_time_h``, ``success_rate_horizon``). Every statistic is
 ``{"value": x, "ci95": [low, high]}``, null where it does not exist. A policy's key is its
 :func:`~.policies.short_name`: the spec as given, a model by its file name (``ppo:model.zip``).
 """
@@ -73,14 +78,16 @@ from .policies import PPO_PREFIX, load_policy, load_team, policy_names, reads_tr
 from .reports import (
     FLEET_OUTPUT_FILES,
     FLEET_SCHEMA,
+    HORIZON_FRACTIONS,
     OUTPUT_FILES,
     REFERENCE,
     SCHEMA,
-    SUCCESS_BY_H,
     TIME_GRID_H,
     Columns,
+    check_report_times,
     evaluation_report,
     prepare_output_dir,
+    report_times_h,
     team_report,
     write_evaluation,
     write_fleet_evaluation,
@@ -91,10 +98,10 @@ from .stats import bootstrap, paired_difference
 __all__ = [
     "FLEET_OUTPUT_FILES",
     "FLEET_SCHEMA",
+    "HORIZON_FRACTIONS",
     "OUTPUT_FILES",
     "REFERENCE",
     "SCHEMA",
-    "SUCCESS_BY_H",
     "TIME_GRID_H",
     "EpisodeOutcomes",
     "EvaluationConfig",
@@ -127,6 +134,8 @@ class EvaluationConfig(Config):
     bootstrap_resamples: int = bounded(2000, ge=100)
     env: EnvConfig = field(default_factory=EnvConfig)
     cloud: str | None = None  # a subsearch drift cloud.npz as the prior (.cloud_file)
+    # hours P(found) is reported at (and at the horizon); () for 25/50/75 % of the horizon
+    at_h: tuple[float, ...] = bounded((), gt=0.0, le=float(TIME_GRID_H[-1]))
 
     def validate(self) -> None:
         if not self.policies:
@@ -155,8 +164,14 @@ class EvaluationConfig(Config):
             ["--device", self.env.device, "--episodes", self.episodes, "--seed", self.seed],
             ["--num-envs", self.num_envs, "--bootstrap", self.bootstrap_resamples],
             ["--cloud", self.cloud] if self.cloud is not None else [],
+            _at_flag(self.at_h),
             env=self.env,
         )
+
+
+def _at_flag(at_h: tuple[float, ...]) -> list[str]:
+    """``--at`` as given, or nothing for the default times."""
+    return ["--at", ",".join(f"{h:g}" for h in at_h)] if at_h else []
 
 
 def _command(*flags: list[Any], env: EnvConfig) -> str:
@@ -199,6 +214,7 @@ def run_evaluation(
             min(config.num_envs, config.episodes), config.scenario, **to_mapping(config.env)
         )
     setup = search_setup(env)
+    check_report_times(config.at_h, setup.horizon_s / 3600.0)
     circular = CircularSearch(setup)
     # every policy is loaded (and a bad model refused) before any episode runs
     policies: dict[str, Policy] = {REFERENCE: circular}
@@ -229,8 +245,9 @@ def run_evaluation(
     logistic = fit_logistic(TIME_GRID_H[searching], analytic_pt[searching], simulated_pt[searching])
     wall_s = time.perf_counter() - started
     report = evaluation_report(
-        config, outcomes, setup, stone, circular, analytic_pt, logistic, wall_s
-    )
+        config, outcomes, setup, stone, circular, analytic_pt, logistic, wall_s,
+        env.engine.scenario.name,
+    )  # fmt: skip
     result = EvaluationResult(config, outcomes, stone, analytic_pt, report)
     if out is not None:
         result.write(out)
@@ -248,9 +265,13 @@ def evaluate(
     bootstrap_resamples: int = 2000,
     progress: bool = True,
     cloud: str | Path | None = None,
+    at_h: Sequence[float] = (),
     **env_config: Any,
 ) -> EvaluationResult:
     """The Python face of ``subsearch evaluate``: policies as "a,b" or a list of names.
+
+    ``at_h``: the hours P(found) is reported at besides the horizon (default: 25, 50 and 75 %
+    of it).
 
     ``env_config`` holds :class:`~subsearch_env.envs.EnvConfig` fields (``device="auv"``,
     ``cloud_particles=2000``, ...). ``cloud``: a ``subsearch drift`` cloud.npz of the scenario,
@@ -268,6 +289,7 @@ def evaluate(
         bootstrap_resamples=bootstrap_resamples,
         env=env_config,
         cloud=None if cloud is None else str(cloud),
+        at_h=tuple(at_h),
     )
     return run_evaluation(config, out, progress)
 
@@ -287,6 +309,7 @@ class FleetEvaluationConfig(Config):
     seed: int = bounded(0, ge=0)
     bootstrap_resamples: int = bounded(2000, ge=100)
     env: EnvConfig = field(default_factory=EnvConfig)  # its device is unused: the fleet is devices
+    at_h: tuple[float, ...] = bounded((), gt=0.0, le=float(TIME_GRID_H[-1]))  # as the above
 
     def validate(self) -> None:
         from baselines.multi import MULTI_BASELINES
@@ -314,6 +337,7 @@ class FleetEvaluationConfig(Config):
             ["--targets", self.n_targets, "--scenario", self.scenario],
             ["--episodes", self.episodes, "--seed", self.seed],
             ["--bootstrap", self.bootstrap_resamples],
+            _at_flag(self.at_h),
             env=self.env,  # its device is unused: the fleet is devices
         )
 
@@ -338,10 +362,12 @@ def run_fleet_evaluation(
     acting each step (:func:`.runner.run_episodes`); write the results into ``out`` if given.
 
     team_results.json (``schema`` :data:`FLEET_SCHEMA`): ``command``, ``config``, ``devices``,
-    ``agents``, ``n_targets``, ``horizon_h``, ``time_grid_h``, ``wall_s``; ``policies``: per
-    policy ``episodes``, ``wall_s``, ``all_found`` and ``first_find`` (each ``found``,
-    ``rate``, ``mean_h`` over the episodes with that find, ``median_h`` over all episodes,
-    null where fewer than half have it, ``pt`` on the grid and its Wilson ``pt_ci95``),
+    ``agents``, ``n_targets``, ``horizon_h``, ``success_times_h`` (as results.json's),
+    ``time_grid_h``, ``wall_s``; ``policies``: per policy ``episodes``, ``wall_s``,
+    ``all_found`` and ``first_find`` (each ``found``, ``rate``, ``mean_h`` over the episodes
+    with that find, ``median_h`` over all episodes, null where fewer than half have it,
+    ``success_rate`` by the keys of ``success_times_h``, ``pt`` on the grid and its Wilson
+    ``pt_ci95``),
     ``mean_cost_usd`` and ``mean_team_return``; statistics as in results.json.
     """
     from subsearch_env.envs.multi_env import MultiSearchEnv
@@ -351,6 +377,9 @@ def run_fleet_evaluation(
         prepare_output_dir(out)  # fail before the episodes, not after them
     env_kwargs = {k: v for k, v in to_mapping(config.env).items() if k != "device"}
     env = MultiSearchEnv(config.scenario, config.devices, config.n_targets, **env_kwargs)
+    horizon_s = max(search_setup(env.engine, agent=a).horizon_s for a in range(env.engine.n_agents))
+    check_report_times(config.at_h, horizon_s / 3600.0)
+    times_h = report_times_h(horizon_s / 3600.0, config.at_h)
     # every team is built (and a bad model refused) before any episode runs
     teams = {short_name(name): load_team(name, env) for name in config.policies}
     seeds = [config.seed + k for k in range(config.episodes)]
@@ -359,10 +388,9 @@ def run_fleet_evaluation(
         with tqdm(total=config.episodes, desc=name, unit="ep", disable=not progress) as bar:
             outcomes[name] = run_episodes(env, team, seeds, bar)
     policies = {
-        name: team_report(o, config.bootstrap_resamples, config.seed)
+        name: team_report(o, times_h, config.bootstrap_resamples, config.seed)
         for name, o in outcomes.items()
     }
-    horizon_s = max(search_setup(env.engine, agent=a).horizon_s for a in range(env.engine.n_agents))
     report = {
         "schema": FLEET_SCHEMA,
         "command": config.command,
@@ -371,6 +399,7 @@ def run_fleet_evaluation(
         "agents": list(env.possible_agents),
         "n_targets": config.n_targets,
         "horizon_h": horizon_s / 3600.0,
+        "success_times_h": times_h,
         "time_grid_h": TIME_GRID_H.tolist(),
         "wall_s": round(time.perf_counter() - started, 2),
         "policies": policies,
@@ -392,6 +421,7 @@ def evaluate_fleet(
     out: str | Path | None = None,
     bootstrap_resamples: int = 2000,
     progress: bool = True,
+    at_h: Sequence[float] = (),
     **env_config: Any,
 ) -> FleetEvaluationResult:
     """The Python face of ``subsearch evaluate --devices``: :func:`evaluate`'s for fleets.
@@ -415,5 +445,6 @@ def evaluate_fleet(
         seed=seed,
         bootstrap_resamples=bootstrap_resamples,
         env=env_config,
+        at_h=tuple(at_h),
     )
     return run_fleet_evaluation(config, out, progress)

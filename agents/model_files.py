@@ -250,11 +250,19 @@ def _same_space(declared: dict[str, Any], space: spaces.Space) -> bool:
     return False
 
 
+def _describe_space(space: spaces.Space) -> str:
+    """A space as :func:`_describe` writes a declared one: one line, never its bounds."""
+    if isinstance(space, spaces.Discrete):
+        return f"Discrete({space.n})"
+    shape = getattr(space, "shape", None)
+    return f"{type(space).__name__}(shape={tuple(shape or ())}, dtype={space.dtype})"
+
+
 def _check_space(what: str, declared: dict[str, Any], space: spaces.Space, name: str) -> None:
     if not _same_space(declared, space):
         raise ModelFileError(
             f"policy {name!r}: incompatible with this env: the model's {what} space is "
-            f"{_describe(declared)}, the env's {space}"
+            f"{_describe(declared)}, the env's {_describe_space(space)}"
         )
 
 

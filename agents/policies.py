@@ -1,5 +1,9 @@
 """Policies by name for the evaluation: a baseline's name, or ``ppo:PATH`` (an SB3 PPO zip).
 
+``PATH`` is a model file, or where no file is there, a shipped model by its short name, from
+any directory: ``ppo:generalist`` is ``agents/models/ppo_generalist.zip`` (every shipped zip by
+its stem without ``ppo_``, :func:`shipped_models`).
+
 A model is read weights-only (:func:`agents.model_files.load_weights_only`: nothing in the zip
 is unpickled, its layout is verified, its spaces must be the env's) before any episode runs, so
 a wrong or foreign model fails with a line naming it, not deep inside a step or by running its
@@ -18,15 +22,34 @@ from subsearch_env.config import ConfigError
 from subsearch_env.envs import SubSearchVectorEnv
 
 __all__ = [
+    "MODELS_DIR",
     "PPO_PREFIX",
     "load_policy",
+    "model_path",
     "load_team",
     "policy_names",
     "reads_traits",
+    "shipped_models",
     "short_name",
 ]
 
 PPO_PREFIX = "ppo:"
+MODELS_DIR = Path(__file__).resolve().parent / "models"
+
+
+def shipped_models() -> dict[str, Path]:
+    """The shipped models by short name: ``generalist`` -> ``.../ppo_generalist.zip``."""
+    return {p.stem.removeprefix("ppo_"): p for p in sorted(MODELS_DIR.glob("ppo_*.zip"))}
+
+
+def model_path(spec: str) -> Path:
+    """The model file of ``ppo:PATH``: PATH where a file is there, else the shipped model of
+    that short name, else PATH (which the loader reports missing)."""
+    given = spec[len(PPO_PREFIX) :].strip()
+    path = Path(given)
+    if path.is_file():
+        return path
+    return shipped_models().get(given, path)
 
 
 def load_policy(name: str, env: SubSearchVectorEnv, seed: int = 0) -> Policy:
@@ -36,10 +59,16 @@ def load_policy(name: str, env: SubSearchVectorEnv, seed: int = 0) -> Policy:
     from dataclasses import asdict
 
     from .cells import CellGeometry
+    from .model_files import ModelFileError
 
     # a cell policy's cells are this env's observation's
     cells = asdict(CellGeometry.of(search_setup(env)))
-    return _load_ppo(name, env.single_observation_space, env.single_action_space, cells)
+    try:
+        return _load_ppo(name, env.single_observation_space, env.single_action_space, cells)
+    except ModelFileError as exc:
+        if "observation space" not in str(exc) or not _is_fleet_model(name):
+            raise
+        raise ModelFileError(f"{exc}: a fleet model; evaluate it with --devices") from None
 
 
 def load_team(name: str, env: Any) -> dict[str, Policy]:
@@ -61,31 +90,58 @@ def reads_traits(spec: str) -> bool:
     unpickled); a baseline reads either."""
     if not spec.startswith(PPO_PREFIX):
         return False
-    from subsearch_env.envs.types import FLEET_SLOTS, ObservationConfig, ObsLayout
+    from subsearch_env.envs.types import FLEET_SLOTS, ObsLayout
 
-    from .model_files import model_layout
-
-    path = Path(spec[len(PPO_PREFIX) :].strip())
-    if not path.is_file():
+    declared = _declared_observation(spec)
+    if declared is None:
         return False  # the loader says so, in its one line
-    layout = model_layout(path.read_bytes(), f"policy {spec!r}")
-    shape = layout.observation_space.get("_shape")
-    cells = layout.policy_kwargs.get("cells")
-    default = ObservationConfig()
-    coarse, window = default.coarse_cells, default.window_cells
-    if isinstance(cells, dict) and isinstance(cells.get("block_x"), list):
-        coarse, window = len(cells["block_x"]) - 1, int(cells["window_cells"])
+    shape, coarse, window = declared
     single = ObsLayout.of(coarse, window, traits=True).size
     fleet = ObsLayout.of(coarse, window, traits=True, teammate_slots=FLEET_SLOTS).size
     return shape in ([single], [fleet])
 
 
+def _declared_observation(spec: str) -> tuple[Any, int, int] | None:
+    """A model's declared observation shape and the coarse and window cells it was trained
+    on (its zip's JSON, nothing unpickled); None where there is no such file."""
+    from subsearch_env.envs.types import ObservationConfig
+
+    from .model_files import model_layout
+
+    path = model_path(spec)
+    if not path.is_file():
+        return None
+    layout = model_layout(path.read_bytes(), f"policy {spec!r}")
+    cells = layout.policy_kwargs.get("cells")
+    default = ObservationConfig()
+    coarse, window = default.coarse_cells, default.window_cells
+    if isinstance(cells, dict) and isinstance(cells.get("block_x"), list):
+        coarse, window = len(cells["block_x"]) - 1, int(cells["window_cells"])
+    return layout.observation_space.get("_shape"), coarse, window
+
+
+def _is_fleet_model(spec: str) -> bool:
+    """Whether a model observes teammates: its observation one device's plus 2 numbers a
+    teammate (or 3 a teammate slot), with or without the device's traits."""
+    from subsearch_env.envs.types import ObsLayout
+
+    declared = _declared_observation(spec)
+    if declared is None or not isinstance(declared[0], list) or len(declared[0]) != 1:
+        return False
+    (size,), coarse, window = declared
+    alone = {ObsLayout.of(coarse, window, traits=t).size for t in (False, True)}
+    teammates = {base + 2 * k for base in alone for k in range(1, 9)}
+    teammates |= {base + 3 * k for base in alone for k in range(1, 9)}
+    return size in teammates - alone
+
+
 def short_name(policy: str) -> str:
     """A policy's name in every report (JSON keys, tables, plots): the spec as given, a model's
-    path reduced to its file name (``ppo:runs/a/model.zip`` -> ``ppo:model.zip``)."""
+    path reduced to its file name (``ppo:runs/a/model.zip`` -> ``ppo:model.zip``; a shipped
+    model's short name to its zip's, ``ppo:generalist`` -> ``ppo:ppo_generalist.zip``)."""
     if not policy.startswith(PPO_PREFIX):
         return policy
-    return PPO_PREFIX + Path(policy[len(PPO_PREFIX) :].strip()).name
+    return PPO_PREFIX + model_path(policy).name
 
 
 def policy_names(policies: Sequence[str]) -> dict[str, str]:
@@ -107,9 +163,12 @@ def _load_ppo(
     name: str, observation_space: Any, action_space: Any, cells: dict[str, Any] | None = None
 ) -> Any:
     """``ppo:PATH``: an SB3 PPO model read weights-only, checked against the env's spaces."""
-    path = Path(name[len(PPO_PREFIX) :])
+    path = model_path(name)
     if not path.is_file():
-        raise FileNotFoundError(f"policy {name!r}: no such model file {str(path)!r}")
+        shipped = ", ".join(shipped_models())
+        raise FileNotFoundError(
+            f"policy {name!r}: no such model file {str(path)!r} (shipped models: {shipped})"
+        )
     from stable_baselines3.common.policies import ActorCriticPolicy
 
     from .cells import CellPolicy

@@ -19,6 +19,7 @@ writes ``team_results.json`` and ``team_summary.md`` and prints the summary.
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from pathlib import Path
 
@@ -44,6 +45,22 @@ def _device_list(text: str) -> tuple[str, ...]:
         except ConfigError as exc:
             raise argparse.ArgumentTypeError(str(exc)) from None
     return names
+
+
+def _hours_list(text: str) -> tuple[float, ...]:
+    """``--at``: comma-separated hours on the mission clock, each > 0."""
+    hours = []
+    for item in (part.strip() for part in text.split(",")):
+        try:
+            value = float(item)
+        except ValueError:
+            value = float("nan")
+        if not (value > 0.0 and math.isfinite(value)):
+            raise argparse.ArgumentTypeError(
+                f"{item!r}: hours must be numbers > 0, comma-separated, e.g. 2,4,8"
+            )
+        hours.append(value)
+    return tuple(hours)
 
 
 TRUST_NOTE = (
@@ -108,6 +125,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--bootstrap", type=int, default=2000, help="bootstrap resamples of the intervals"
     )
+    parser.add_argument(
+        "--at",
+        type=_hours_list,
+        default=(),
+        metavar="H[,H...]",
+        help="hours on the mission clock to report P(found) at, besides the horizon "
+        "(default: 25, 50 and 75 %% of the horizon)",
+    )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
@@ -135,6 +160,7 @@ def run(args: argparse.Namespace) -> int:
             progress=not args.no_progress,
             device=args.device or "rov",
             cloud=args.cloud,
+            at_h=args.at,
             **_particles(args),
         )
     except (ConfigError, ValueError, OSError) as exc:
@@ -174,6 +200,7 @@ def _run_fleet(args: argparse.Namespace) -> int:
             out=args.out,
             bootstrap_resamples=args.bootstrap,
             progress=not args.no_progress,
+            at_h=args.at,
             **_particles(args),
         )
     except (ConfigError, ValueError, OSError) as exc:

@@ -51,27 +51,34 @@ def test_results_json_schema(report: tuple[dict, Path]) -> None:
     stone = data["stone_bound"]
     assert len(stone["pt"]) == n_grid and np.all(np.diff(stone["pt"]) >= 0.0)
     assert 0.0 < stone["transit_h"] < stone["mean_time_h"] < data["horizon_h"]
-    assert set(stone["success_rate"]) == {"24h", "48h", "72h"}
+    # P(found) at 25, 50, 75 and 100 % of the horizon, keyed by the hours
+    times = data["success_times_h"]
+    horizon = list(times)[-1]
+    assert list(times.values()) == pytest.approx(
+        [f * data["horizon_h"] for f in (0.25, 0.5, 0.75, 1)]
+    )
+    assert horizon == f"{round(data['horizon_h'], 2):g}h"
+    assert list(stone["success_rate"]) == list(times)
     circular = data["analytic_circular"]
     assert len(circular["pt"]) == n_grid and circular["rings"] >= 1
     assert set(circular["logistic_fit"]) == {"a_per_h", "b", "rmse"}
     for name, p in data["policies"].items():
         assert p["episodes"] == 6 and 0 <= p["found"] <= 6
         assert set(p["time_to_find_h"]) == {"mean", "median", "restricted_mean"}
-        assert set(p["success_rate"]) == {"24h", "48h", "72h"}
+        assert list(p["success_rate"]) == list(times)
         for entry in (*p["time_to_find_h"].values(), *p["success_rate"].values()):
             assert set(entry) == {"value", "ci95"} and len(entry["ci95"]) == 2
         pt = np.array(p["pt"])
         low, high = np.array(p["pt_ci95"])
         assert pt.shape == (n_grid,) and np.all(np.diff(pt) >= 0.0)
         assert np.all((low <= pt) & (pt <= high))
-        assert p["success_rate"]["72h"]["value"] == pytest.approx(pt[-1])
+        assert p["success_rate"][horizon]["value"] == pytest.approx(pt[-1])
         restricted = p["time_to_find_h"]["restricted_mean"]["value"]
         assert stone["mean_time_h"] <= restricted <= data["horizon_h"]
         assert 0.0 <= p["efficiency"]["value"] <= 1.0
         assert p["mean_cost_usd"]["value"] > 0.0
         paired = p["paired_vs_circular"]
-        assert set(paired) == {"restricted_mean_time_h", "success_rate_72h"}
+        assert set(paired) == {"restricted_mean_time_h", "success_rate_horizon"}
         if name == "circular":
             assert paired["restricted_mean_time_h"] == {"value": 0.0, "ci95": [0.0, 0.0]}
     summary = (out / "summary.md").read_text()
@@ -227,7 +234,12 @@ def test_fleet_report_schema_and_common_seeds(tmp_path: Path) -> None:
         assert every["found"] == int(np.isfinite(direct).sum())
         assert every["rate"]["value"] == pytest.approx(every["found"] / 4)
         for kind in (every, first):
-            assert set(kind) == {"found", "rate", "mean_h", "median_h", "pt", "pt_ci95"}
+            assert set(kind) == {
+                "found", "rate", "mean_h", "median_h", "success_rate", "pt", "pt_ci95",
+            }  # fmt: skip
+            assert list(kind["success_rate"]) == list(data["success_times_h"])
+            at_horizon = kind["success_rate"][list(data["success_times_h"])[-1]]["value"]
+            assert at_horizon == pytest.approx(kind["pt"][-1])
             pt = np.array(kind["pt"])
             low, high = np.array(kind["pt_ci95"])
             assert pt.shape == TIME_GRID_H.shape and np.all(np.diff(pt) >= 0.0)
