@@ -11,10 +11,16 @@ its episode's team reward. A spent device's slot stays until its episode ends (i
 nothing, it observes its time left as 0 and keeps the team reward), so its earlier actions are
 credited with the team's later outcome: SB3 needs a fixed number of envs. Episode e draws from
 ``seed + e``.
+
+A slot's finished episode is reported as SB3's ``Monitor`` and ``VecMonitor`` report it,
+``info["episode"] = {"r": return, "l": length, "t": seconds since the VecEnv was built}``, so
+SB3 logs ``rollout/ep_rew_mean`` and ``ep_len_mean`` without a wrapper (a ``VecMonitor``
+around it writes the same keys over them).
 """
 
 from __future__ import annotations
 
+import time
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -75,12 +81,18 @@ class EngineVecEnv(OneObjectVecEnv):
         # SB3's batch of actions: one per slot
         self._actions_shape = (self.num_envs, *engine.single_action_space.shape)
         self._started = False
+        # Monitor's figures of each slot's running episode (what it sums: the rewards SB3 gets)
+        self._t_start = time.time()
+        self._episode_return = np.zeros(self.num_envs)
+        self._episode_length = np.zeros(self.num_envs, dtype=np.int64)
 
     def _reset_rows(self, mask: np.ndarray) -> np.ndarray:
         return self.engine.reset(mask, self._rngs).reshape(self.num_envs, -1)
 
     def reset(self) -> np.ndarray:
         self._started = True
+        self._episode_return[:] = 0.0
+        self._episode_length[:] = 0
         return self._reset_rows(np.ones(self.n_episodes, dtype=bool))
 
     def seed(self, seed: int | None = None) -> list[int | None]:
@@ -114,15 +126,23 @@ class EngineVecEnv(OneObjectVecEnv):
             reward, done = np.repeat(reward, agents), np.repeat(ended, agents)
         else:
             done = ended
+        self._episode_return += reward
+        self._episode_length += 1
         if not ended.any():
             return s.obs.reshape(self.num_envs, -1).copy(), reward, done, infos
         obs = s.obs.reshape(self.num_envs, -1)  # the ended episodes' last observations
+        elapsed_s = round(time.time() - self._t_start, 6)
         for slot in np.flatnonzero(done):
             e = slot // agents
             infos[slot]["terminal_observation"] = obs[slot].copy()
-            infos[slot]["TimeLimit.truncated"] = bool(
-                s.truncated[e] and not s.terminated[e]
-            )
+            infos[slot]["TimeLimit.truncated"] = bool(s.truncated[e] and not s.terminated[e])
+            infos[slot]["episode"] = {
+                "r": float(self._episode_return[slot]),
+                "l": int(self._episode_length[slot]),
+                "t": elapsed_s,
+            }
+        self._episode_return[done] = 0.0
+        self._episode_length[done] = 0
         return self._reset_rows(ended), reward, done, infos
 
     def close(self) -> None:
