@@ -48,7 +48,9 @@ __all__ = [
     "agents_per_episode",
     "held_out",
     "latest_checkpoint",
+    "planned_steps",
     "read_history",
+    "rollout_steps",
     "save_atomic",
 ]
 
@@ -100,6 +102,17 @@ def held_out(policy: Policy, venv: VecEnv, seed: int, timesteps: int = 0) -> Eva
     return EvalResult.of(run_episodes(venv, policy, seeds), timesteps)
 
 
+def rollout_steps(model: Any) -> int:
+    """The env steps of one rollout: ``n_steps`` of every env (what PPO collects at a time)."""
+    return int(model.n_steps) * model.get_env().num_envs
+
+
+def planned_steps(start: int, total: int, rollout: int) -> int:
+    """The step count ``learn`` ends at: whole rollouts from ``start`` until ``total`` is
+    reached (so past it, unless the steps left are a multiple of a rollout)."""
+    return start + -(-max(total - start, 0) // rollout) * rollout
+
+
 class ProgressBar(BaseCallback):
     """A tqdm bar over the run's env steps, resumed runs starting where they stopped."""
 
@@ -108,9 +121,11 @@ class ProgressBar(BaseCallback):
         self._bar: tqdm | None = None
 
     def _on_training_start(self) -> None:
+        start = self.model.num_timesteps
         self._bar = tqdm(
-            total=self.model._total_timesteps,
-            initial=self.model.num_timesteps,
+            total=planned_steps(start, self.model._total_timesteps, rollout_steps(self.model)),
+            initial=start,
+            desc="PPO",
             unit="step",
             unit_scale=True,
             dynamic_ncols=True,

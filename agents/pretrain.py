@@ -38,7 +38,15 @@ from baselines.greedy import GreedyBelief
 
 from .actions import CommandActions
 
-__all__ = ["Demonstrations", "clone", "dagger", "greedy_demonstrations", "policy_actions", "pool"]
+__all__ = [
+    "Demonstrations",
+    "clone",
+    "dagger",
+    "decisions_per_round",
+    "greedy_demonstrations",
+    "policy_actions",
+    "pool",
+]
 
 
 @dataclass(frozen=True)
@@ -62,12 +70,17 @@ def policy_actions(model: PPO, obs: np.ndarray) -> np.ndarray:
 
 
 def greedy_demonstrations(
-    venv: CommandActions | Any, n_decisions: int, gamma: float, driver: PPO | None = None
+    venv: CommandActions | Any,
+    n_decisions: int,
+    gamma: float,
+    driver: PPO | None = None,
+    bar: Any = None,
 ) -> Demonstrations:
     """The teacher's choices on ``venv`` (a SubSearch SB3 VecEnv wrapped in waypoint or cell
     actions: greedy; or a :class:`~agents.scene_pool.PoolVecEnv`: its slots' teachers) for
     about ``n_decisions`` decisions in all (a whole number of steps of every env), with the
-    teacher or, given, ``driver``'s deterministic policy choosing where to go."""
+    teacher or, given, ``driver``'s deterministic policy choosing where to go; ``bar`` (a
+    tqdm bar) counts the decisions."""
     teacher = _teacher(venv)
     n_envs = venv.num_envs
     n_steps = max(1, -(-n_decisions // n_envs))
@@ -88,6 +101,8 @@ def greedy_demonstrations(
         running += rewards[t]
         finished.extend(running[dones[t]].tolist())
         running[dones[t]] = 0.0
+        if bar is not None:
+            bar.update(n_envs)
     returns = np.empty_like(rewards)
     following = np.zeros(n_envs)
     for t in range(n_steps - 1, -1, -1):
@@ -118,17 +133,36 @@ def pool(rounds: list[Demonstrations]) -> Demonstrations:
     )
 
 
+def decisions_per_round(n_envs: int, n_decisions: int) -> int:
+    """The decisions a round of :func:`greedy_demonstrations` takes: whole steps of every env."""
+    return max(1, -(-n_decisions // n_envs)) * n_envs
+
+
 def dagger(
-    model: PPO, venv: CommandActions, n_decisions: int, rounds: int, epochs: int
+    model: PPO,
+    venv: CommandActions,
+    n_decisions: int,
+    rounds: int,
+    epochs: int,
+    progress: bool = False,
 ) -> dict[str, float]:
     """Clone the greedy search into ``model`` by DAgger (module docstring): ``rounds`` rounds
-    of ``n_decisions`` decisions each. Returns the last fit's losses and the rounds' figures."""
+    of ``n_decisions`` decisions each, with a progress bar over their decisions if
+    ``progress``. Returns the last fit's losses and the rounds' figures."""
+    from tqdm.auto import tqdm
+
     data: list[Demonstrations] = []
     report: dict[str, float] = {}
-    for k in range(rounds):
-        data.append(greedy_demonstrations(venv, n_decisions, model.gamma, model if k else None))
-        report[f"round_{k}_mean_return"] = float(np.mean(data[-1].episode_returns))
-        report.update(clone(model, pool(data), epochs, model.batch_size, model.vf_coef))
+    total = rounds * decisions_per_round(venv.num_envs, n_decisions)
+    with tqdm(total=total, desc="cloning the teacher", unit="decision", unit_scale=True,
+              dynamic_ncols=True, disable=not progress) as bar:  # fmt: skip
+        for k in range(rounds):
+            bar.set_postfix_str(f"round {k + 1}/{rounds}: collecting")
+            driver = model if k else None
+            data.append(greedy_demonstrations(venv, n_decisions, model.gamma, driver, bar))
+            report[f"round_{k}_mean_return"] = float(np.mean(data[-1].episode_returns))
+            bar.set_postfix_str(f"round {k + 1}/{rounds}: fitting, {epochs} epochs")
+            report.update(clone(model, pool(data), epochs, model.batch_size, model.vf_coef))
     report["decisions"] = sum(d.obs.shape[0] for d in data)
     return report
 

@@ -40,7 +40,7 @@ import subprocess
 import time
 import zipfile
 import zlib
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import asdict
 from pathlib import Path
 from typing import Any
@@ -72,13 +72,14 @@ from .callbacks import (
     StopOnSignal,
     checkpoint_steps,
     latest_checkpoint,
+    planned_steps,
     read_history,
     save_atomic,
 )
 from .cells import CellActions, CellGeometry, CellPolicy
 from .config import EnvSection, TrainConfig, load_train_config
 from .model_files import model_layout, read_meta, verified_checkpoint
-from .pretrain import dagger
+from .pretrain import dagger, decisions_per_round
 
 __all__ = [
     "CONFIG_ATTRIBUTE",
@@ -358,9 +359,7 @@ def _open_run(config: TrainConfig, out_dir: Path, resume: bool) -> tuple[Path, b
     checkpoint = latest_checkpoint(out_dir / "checkpoints")
     if resume:
         if checkpoint is None:
-            raise ConfigError(
-                f"{out_dir / 'checkpoints'}: no checkpoint to resume from; start without resume"
-            )
+            raise ConfigError(no_run_to_resume(out_dir))
         _check_resumable(load_train_config(out_dir / "config.yaml"), config, out_dir)
         blob = verified_checkpoint(checkpoint, out_dir / "meta.json")
         _check_checkpoint(checkpoint, blob, config)
@@ -374,6 +373,14 @@ def _open_run(config: TrainConfig, out_dir: Path, resume: bool) -> tuple[Path, b
     return (checkpoint, blob) if resume else None
 
 
+def no_run_to_resume(out_dir: Path) -> str:
+    """The one line for a resume where no run is."""
+    return (
+        f"{out_dir}: no training run to resume (no checkpoint to resume from in "
+        f"{out_dir / 'checkpoints'}); start it without --resume"
+    )
+
+
 def train(
     config: TrainConfig,
     out_dir: str | Path,
@@ -381,6 +388,7 @@ def train(
     *,
     progress: bool = True,
     callbacks: Sequence[BaseCallback] = (),
+    announce: Callable[[str], None] | None = None,
 ) -> Path:
     """Train (or, with ``resume``, continue from the last checkpoint); return the model's path.
 
@@ -388,13 +396,16 @@ def train(
     optimizer state and step count from the newest checkpoint and trains up to
     ``config.ppo.total_timesteps``; only that and the ``train`` section may differ from the
     run's saved config. On SIGINT/SIGTERM (or KeyboardInterrupt) it saves a checkpoint and
-    raises :class:`TrainingInterrupted`. ``callbacks`` run after the run's own.
+    raises :class:`TrainingInterrupted`. ``callbacks`` run after the run's own. ``announce``
+    is told each phase as it starts, in a line (the CLI prints them).
     """
+    say = announce or (lambda _: None)
     out_dir = Path(out_dir)
     checkpoint = _open_run(config, out_dir, resume)  # verified: the run's own, fitting config
     set_threads(config.train.torch_threads, config.train.env_threads)
 
     p, run = config.ppo, config.train
+    say(f"building {p.n_envs} training envs (their drift clouds: cached after the first run)")
     venv = make_vec_env(config.env, p.n_envs, p.seed + start_offset(out_dir), p.actions,
                         p.teacher)  # fmt: skip
     if (venv.num_envs * p.n_steps) % p.batch_size:  # a fleet pool's slots: its devices
@@ -406,11 +417,19 @@ def train(
     started_at = dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds")
     pretrained: dict[str, Any] = {}
     if checkpoint is not None:
+        say(f"resuming from {checkpoint[0]}")
         model = _load_checkpoint(*checkpoint, venv, p.device)
     else:
         model = new_model(config, venv)
         if p.pretrain_steps:
-            pretrained = dagger(model, venv, p.pretrain_steps, p.pretrain_rounds, p.pretrain_epochs)
+            decisions = decisions_per_round(venv.num_envs, p.pretrain_steps)
+            say(
+                f"cloning the teacher ({p.teacher}) into the policy by DAgger: "
+                f"{p.pretrain_rounds} rounds of {decisions:,} decisions, {p.pretrain_epochs} "
+                "epochs each (ppo.pretrain_steps; 0 skips it)"
+            )
+            pretrained = dagger(model, venv, p.pretrain_steps, p.pretrain_rounds,
+                                p.pretrain_epochs, progress)  # fmt: skip
     setattr(model, CONFIG_ATTRIBUTE, to_mapping(config))
     start_steps = model.num_timesteps
     # a resumed segment draws new episodes: its envs' seeds start past the steps already run
@@ -426,6 +445,7 @@ def train(
     )
     evaluation = _evaluation(config, out_dir, bar)
     if pretrained:  # the cloned policy is the one to beat: best_model.zip until it is
+        say("evaluating the clone (the model to beat)")
         evaluation.init_callback(model)
         evaluation.evaluate()
     stop = StopOnSignal()
@@ -440,6 +460,12 @@ def train(
         segment["pretrained"] = pretrained  # its wall time is in the segment's
     # written now so that a run killed outright still names its code and versions
     index = _write_meta(out_dir, {**segment, "status": "running"})
+    rollout = p.n_steps * venv.num_envs
+    end = planned_steps(start_steps, p.total_timesteps, rollout)
+    say(
+        f"PPO: {end - start_steps:,} steps ({(end - start_steps) // rollout} rollouts of "
+        f"{rollout:,}), from step {start_steps:,} to {end:,}"
+    )
     try:
         with stop:
             model.learn(
@@ -455,6 +481,7 @@ def train(
         if bar is not None:
             bar.close()
     if not interrupted and evaluation.last_steps != model.num_timesteps:
+        say("evaluating the final model")
         evaluation.evaluate()  # the final model is always evaluated
         model.logger.dump(model.num_timesteps)
     saved = checkpointer.save()

@@ -57,22 +57,53 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="N",
         help="override ppo.total_timesteps (e.g. to extend a run on --resume)",
     )
+    warm = parser.add_mutually_exclusive_group()
+    warm.add_argument(
+        "--pretrain-steps",
+        type=positive_int,
+        metavar="N",
+        help="override ppo.pretrain_steps: decisions per round of cloning the teacher "
+        "(default: the config's; fewer for a quick trial)",
+    )
+    warm.add_argument(
+        "--no-pretrain",
+        action="store_true",
+        help="skip cloning the teacher: PPO from scratch (ppo.pretrain_steps = 0)",
+    )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def _say(text: str) -> None:
+    print(f"subsearch train: {text}", file=sys.stderr, flush=True)
 
 
 def run(args: argparse.Namespace) -> int:
     """Train; 0 when done, 130 when interrupted (checkpoint saved), 2 for a bad config."""
     try:
+        if args.resume and (args.pretrain_steps is not None or args.no_pretrain):
+            raise ConfigError("--pretrain-steps, --no-pretrain: not with --resume (a resumed "
+                              "run is past its warm start)")  # fmt: skip
+        if args.resume:
+            from agents.callbacks import latest_checkpoint
+            from agents.train import no_run_to_resume
+
+            if latest_checkpoint(args.out / "checkpoints") is None:
+                raise ConfigError(no_run_to_resume(args.out))
         if args.config is None and args.resume:
             config = load_train_config(args.out / "config.yaml")
         else:
             config = load_train_config(DEFAULT_CONFIG if args.config is None else args.config)
         if args.total_timesteps is not None:
             config = config.replace(ppo=config.ppo.replace(total_timesteps=args.total_timesteps))
+        if args.no_pretrain or args.pretrain_steps is not None:
+            steps = 0 if args.no_pretrain else args.pretrain_steps
+            config = config.replace(ppo=config.ppo.replace(pretrain_steps=steps))
         from agents.train import TrainingInterrupted, train  # torch and SB3: only when training
 
         started = time.perf_counter()
-        model_path = train(config, args.out, resume=args.resume, progress=not args.no_progress)
+        model_path = train(
+            config, args.out, resume=args.resume, progress=not args.no_progress, announce=_say
+        )
     except ConfigError as exc:
         print(f"subsearch train: error: {exc}", file=sys.stderr)
         return 2
