@@ -28,18 +28,22 @@ from .runner import EpisodeOutcomes
 from .stats import bootstrap, mean_found, paired_difference, wilson
 
 __all__ = [
+    "ANALYTIC_NOTE",
+    "EFFICIENCY_NOTE",
     "FLEET_OUTPUT_FILES",
     "FLEET_SCHEMA",
-    "OUTPUT_FILES",
     "HORIZON_FRACTIONS",
+    "OUTPUT_FILES",
     "REFERENCE",
     "SCHEMA",
     "TIME_GRID_H",
     "Columns",
+    "check_report_times",
     "evaluation_report",
     "hours_label",
     "plot_pt",
     "prepare_output_dir",
+    "pt_figure",
     "report_times_h",
     "summary_markdown",
     "team_report",
