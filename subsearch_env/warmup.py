@@ -24,8 +24,8 @@ _PACKAGE = __package__ or "subsearch_env"  # also when run as __main__
 _PARTICLES = 200  # enough for a cloud, a belief and a few searching steps; types are all
 # that matters to the compiler, and they do not depend on the size
 _SAY_AFTER_S = 3.0  # loading every kernel from the cache takes ~1 s on 2 cores
-# an empty cache's compile of the drift and env kernels: 101-152 s on 2 cores, up to ~4 min
-# on loaded ones (docs/benchmarks.md, "Compiling the kernels")
+# an empty cache's compile of the drift and env kernels: 101-152 s on 2 cores, 4-5 min on
+# heavily loaded ones (README, docs/benchmarks.md "Compiling the kernels")
 COLD_COMPILE = "about 2-3 min on 2 cores"
 
 
