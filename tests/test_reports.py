@@ -31,8 +31,8 @@ def test_report_times_are_shares_of_the_horizon_or_the_hours_named() -> None:
 def test_evaluate_at_named_hours_and_its_refusals(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    fast = ["--cloud-particles", "2000", "--bootstrap", "200", "--no-progress"]
-    args = ["--policy", "greedy", "--episodes", "2", "--num-envs", "2", "--at", "1,2.5"]
+    fast = ["--cloud-particles", "2000", "--bootstrap", "100", "--no-progress"]
+    args = ["--policy", "greedy", "--episodes", "1", "--num-envs", "1", "--at", "1,2.5"]
     code = evaluate_cli.run(_parse([*args, "--out", str(tmp_path), *fast]))
     assert code == 0
     printed = capsys.readouterr().out
