@@ -66,10 +66,12 @@ from .leaderboard import (
 from .leaderboard import write_leaderboard as _write
 from .policies import (
     MODELS,
+    PPO_PREFIX,
     check_model_spec,
     is_model,
     load_policy,
     load_team,
+    model_path,
     policy_names,
     reads_traits,
 )
@@ -212,6 +214,12 @@ def _check_models(suite: Suite, specs: Sequence[str]) -> None:
     models = [spec for spec in specs if is_model(spec)]
     if not models:
         return
+    for spec in models:
+        if not spec.startswith(PPO_PREFIX):
+            continue  # an RLlib checkpoint: its loader names what is missing
+        path = model_path(spec)  # a file, or a shipped model's short name
+        if not path.is_file():
+            raise FileNotFoundError(f"policy {spec!r}: no such model file {str(path)!r}")
     by_size = {len(e.instance.env.devices): e for e in suite.entries}  # 0: single device
     for entry in by_size.values():
         load = load_team if suite.fleet else load_policy
