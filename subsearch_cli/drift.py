@@ -1,11 +1,13 @@
 """``subsearch drift``: the Monte Carlo of the submersible's resting positions.
 
-    subsearch drift --scenario ionian --particles 100000 --seed 0 --out runs/drift
+    subsearch drift --scenario ionian --particles 100000 --seed 0 --out runs/drift [--geojson]
 
-writes ``cloud.npz``, ``summary.json`` and ``drift.png`` into ``--out`` and prints a summary.
-``cloud.npz`` records the scenario's sha256, the seed, the particle count and the drift code's
-stamp, so that ``subsearch evaluate --scenario ionian --cloud runs/drift/cloud.npz`` can search
-it without drifting again.
+writes ``cloud.npz``, ``summary.json`` and ``drift.png`` into ``--out`` and prints a summary;
+with ``--geojson`` also ``containment.geojson`` (the last known position, the host ship and the
+50/90/95 % containment regions) and ``probability_grid.geojson`` (the cloud's probability
+grid), in WGS84 lon/lat (:mod:`subsearch_env.geo`). ``cloud.npz`` records the scenario's
+sha256, the seed, the particle count and the drift code's stamp, so that ``subsearch evaluate
+--scenario ionian --cloud runs/drift/cloud.npz`` can search it without drifting again.
 """
 
 from __future__ import annotations
@@ -25,11 +27,17 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=seed, default=0)
     parser.add_argument("--trajectories", type=int, default=12, help="tracks kept for the map")
     parser.add_argument("--out", type=writable_dir, required=True)
+    parser.add_argument(
+        "--geojson",
+        action="store_true",
+        help="also write containment.geojson and probability_grid.geojson (WGS84 lon/lat)",
+    )
 
 
 def run(args: argparse.Namespace) -> int:
     from subsearch_env import load_scenario
     from subsearch_env.drift import simulate_drift
+    from subsearch_env.drift.containment import probability_grid
     from subsearch_env.drift.plot import plot_drift
 
     scenario = load_scenario(args.scenario)
@@ -41,15 +49,25 @@ def run(args: argparse.Namespace) -> int:
         progress=args.particles >= 200_000,
     )
     result.save(args.out)
-    plot_drift(result, args.out / "drift.png")
+    grid = probability_grid(result.final_m)
+    written = [args.out / name for name in ("cloud.npz", "summary.json", "drift.png")]
+    plot_drift(result, written[-1], grid=grid)
+    if args.geojson:
+        written += _write_geojson(result, grid, args.out)
     summary = result.summary()
-    print(
-        json.dumps(
-            {
-                k: summary[k]
-                for k in ("n_particles", "rest_counts", "radius_p95_m", "wall_s", "particle_steps")
-            }
-        )
-    )
-    print(f"wrote {args.out / 'cloud.npz'}, {args.out / 'summary.json'}, {args.out / 'drift.png'}")
+    shown = ("n_particles", "last_known_position", "mean_position_deg", "rest_counts")
+    shown += ("radius_p95_m", "wall_s", "particle_steps")
+    print(json.dumps({k: summary[k] for k in shown}))
+    print(f"wrote {', '.join(map(str, written))}")
     return 0
+
+
+def _write_geojson(result, grid, out):  # noqa: ANN001, ANN202
+    from subsearch_env.geo import drift_collection, grid_collection, write_geojson
+
+    return [
+        write_geojson(
+            out / "containment.geojson", drift_collection(result.scenario, grid, result.final_m)
+        ),
+        write_geojson(out / "probability_grid.geojson", grid_collection(result.scenario, grid)),
+    ]

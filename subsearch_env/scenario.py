@@ -5,13 +5,14 @@ unknown keys, wrong types, non-finite numbers and out-of-range values raise
 :class:`~subsearch_env.config.ConfigError` naming the field. The dataclasses' defaults are the
 Ionian scenario's, so a field a YAML leaves out takes its ``ionian.yaml`` value. Directions are
 degrees clockwise from north; positions are metres in the local NED frame at the host ship
-(x north, y east, z down).
+(x north, y east, z down), the last known position optionally given in degrees (LossConfig).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from datetime import date, datetime, timezone
 from importlib import resources
 from pathlib import Path
 from typing import Literal
@@ -215,19 +216,70 @@ class HostShipConfig(Config):
 class LossConfig(Config):
     """The loss event: where and when the submersible was last heard from.
 
+    The last known position is given either in metres north and east of the host ship
+    (``last_known_north_m``, ``last_known_east_m``; 1500 and 2000 when neither way is given) or
+    in degrees (``last_known_lat_deg``, ``last_known_lon_deg``, WGS84), which the scenario turns
+    into metres in the host ship's frame (:class:`~subsearch_env.ocean.frame.LocalFrame`);
+    giving both ways is an error. ``time_utc``, optional, is the time of the last contact
+    (ISO 8601; without an offset it is read as UTC), kept as ``YYYY-MM-DDTHH:MM:SSZ``; the
+    drift does not read it, the products show it.
+
     The vehicle kept cruising at ``cruise_speed_mps`` (3.7 km/h, Table 1) on a heading known to
     within ``heading_std_deg`` (``heading_deg: null`` for unknown) until it failed, at a time
     uniform in [0, time_since_contact_s]; it then drifts powerless.
     """
 
-    last_known_north_m: float = 1500.0
-    last_known_east_m: float = 2000.0
+    last_known_north_m: float | None = None
+    last_known_east_m: float | None = None
+    last_known_lat_deg: float | None = bounded(None, ge=-89.0, le=89.0)
+    last_known_lon_deg: float | None = bounded(None, ge=-180.0, lt=180.0)
     last_known_depth_m: float = bounded(150.0, ge=0.0)
     depth_std_m: float = bounded(20.0, ge=0.0)
     time_since_contact_s: float = bounded(1800.0, ge=0.0)
     cruise_speed_mps: float = bounded(1.0278, ge=0.0, le=20.0)  # 3.7 km/h
     heading_deg: float | None = bounded(120.0, ge=0.0, lt=360.0)
     heading_std_deg: float = bounded(20.0, ge=0.0, le=180.0)
+    time_utc: str | None = None
+
+    def validate(self) -> None:
+        degrees = (self.last_known_lat_deg, self.last_known_lon_deg)
+        metres = (self.last_known_north_m, self.last_known_east_m)
+        if any(v is not None for v in degrees):
+            if any(v is None for v in degrees):
+                raise ConfigError("last_known_lat_deg / last_known_lon_deg: give both, or neither")
+            if any(v is not None for v in metres):
+                raise ConfigError(
+                    "last_known_lat_deg / last_known_lon_deg and last_known_north_m / "
+                    "last_known_east_m: give the last known position one way, in degrees or "
+                    "in metres from the host ship"
+                )
+        else:
+            for name, default in _DEFAULT_LKP_M.items():
+                if getattr(self, name) is None:
+                    object.__setattr__(self, name, default)
+        if self.time_utc is not None:
+            object.__setattr__(self, "time_utc", _utc_text(self.time_utc))
+
+
+_DEFAULT_LKP_M = {"last_known_north_m": 1500.0, "last_known_east_m": 2000.0}
+# The local frame is a tangent plane, true to 0.1 % within 100 km (``ocean.frame``).
+MAX_LKP_DISTANCE_M = 100_000.0
+
+
+def _utc_text(text: str) -> str:
+    """``text`` (ISO 8601, a date and a time) as UTC, ``YYYY-MM-DDTHH:MM:SS[.ffffff]Z``."""
+    example = "e.g. 2023-06-18T09:45:00Z"
+    try:
+        when = datetime.fromisoformat(text.strip())
+    except ValueError:
+        raise ConfigError(
+            f"time_utc = {text!r}: not an ISO 8601 date and time ({example})"
+        ) from None
+    if "T" not in text and " " not in text.strip():
+        raise ConfigError(f"time_utc = {text!r}: give a date and a time ({example})")
+    if when.tzinfo is not None:
+        when = when.astimezone(timezone.utc).replace(tzinfo=None)
+    return when.isoformat() + "Z"
 
 
 @dataclass(frozen=True)
@@ -358,6 +410,8 @@ class Scenario(Config):
     randomisation: RandomisationConfig = RandomisationConfig()
 
     def validate(self) -> None:
+        if self.loss.last_known_lat_deg is not None:
+            object.__setattr__(self, "loss", self._loss_in_metres())
         # Both ends of every distribution must make a valid scenario (names the field).
         fields = self.randomisation.fields
         fixed = self.replace(randomisation=RandomisationConfig(variants=1)) if fields else self
@@ -367,6 +421,40 @@ class Scenario(Config):
                     _with_field(fixed, RANDOMISABLE[name], end)
                 except ConfigError as exc:
                     raise ConfigError(f"randomisation.{name}: {exc}") from None
+
+    def _loss_in_metres(self) -> LossConfig:
+        """The loss with its last known position in degrees turned into metres from the ship."""
+        # the frame is pure geometry; imported here since the ocean package reads scenarios
+        from .ocean.frame import LocalFrame
+
+        loss, ship = self.loss, self.host_ship
+        north, east = LocalFrame(ship.lat_deg, ship.lon_deg).to_ned(
+            loss.last_known_lat_deg, loss.last_known_lon_deg
+        )
+        distance_m = math.hypot(float(north), float(east))
+        if distance_m > MAX_LKP_DISTANCE_M:
+            raise ConfigError(
+                f"loss.last_known_lat_deg / last_known_lon_deg = {loss.last_known_lat_deg}, "
+                f"{loss.last_known_lon_deg}: {distance_m / 1000:.0f} km from the host ship; must "
+                f"be within {MAX_LKP_DISTANCE_M / 1000:.0f} km"
+            )
+        return loss.replace(
+            last_known_north_m=float(north),
+            last_known_east_m=float(east),
+            last_known_lat_deg=None,
+            last_known_lon_deg=None,
+        )
+
+    @property
+    def last_known_latlon_deg(self) -> tuple[float, float]:
+        """The last known position as (lat, lon) in degrees, WGS84."""
+        from .ocean.frame import LocalFrame
+
+        ship, loss = self.host_ship, self.loss
+        lat, lon = LocalFrame(ship.lat_deg, ship.lon_deg).to_latlon(
+            loss.last_known_north_m, loss.last_known_east_m
+        )
+        return float(lat), float(lon)
 
     def variant(self, index: int) -> Scenario:
         """Variant ``index`` of a randomised scenario (itself when nothing is randomised)."""
@@ -445,6 +533,10 @@ def _scenario_mapping(path: Path, seen: tuple[Path, ...] = ()) -> dict:
             **data,
             "sea": {**sea, "bathymetry_file": str(path.parent / sea["bathymetry_file"])},
         }
+    loss = data.get("loss")
+    if isinstance(loss, dict) and isinstance(loss.get("time_utc"), date):
+        # YAML reads an unquoted 2023-06-18T09:45:00Z as a timestamp: the field takes its text
+        data = {**data, "loss": {**loss, "time_utc": loss["time_utc"].isoformat()}}
     if "base" not in data:
         return data
     changes = dict(data)
@@ -452,7 +544,27 @@ def _scenario_mapping(path: Path, seen: tuple[Path, ...] = ()) -> dict:
     if not isinstance(base, str):
         raise ConfigError(f"{path}: base = {base!r}: must be a scenario name or path")
     base_path = scenario_path(base if Path(base).suffix == "" else path.parent / base)
-    return _merged(_scenario_mapping(base_path, (*seen, path)), changes)
+    return _merged(
+        _without_other_lkp(_scenario_mapping(base_path, (*seen, path)), changes), changes
+    )
+
+
+_LKP_KEYS = (
+    ("last_known_north_m", "last_known_east_m"),
+    ("last_known_lat_deg", "last_known_lon_deg"),
+)
+
+
+def _without_other_lkp(base: dict, changes: dict) -> dict:
+    """``base`` without its last known position where ``changes`` gives one the other way
+    (degrees over a base's metres, or metres over its degrees)."""
+    loss, base_loss = changes.get("loss"), base.get("loss")
+    if not isinstance(loss, dict) or not isinstance(base_loss, dict):
+        return base
+    for given, other in (_LKP_KEYS, _LKP_KEYS[::-1]):
+        if set(given) & set(loss):
+            base_loss = {k: v for k, v in base_loss.items() if k not in other}
+    return {**base, "loss": base_loss}
 
 
 def read_scenario(name_or_path: str | Path = "ionian") -> Scenario:

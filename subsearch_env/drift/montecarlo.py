@@ -12,7 +12,7 @@ import numpy as np
 
 from ..atomic import atomic_path, write_text
 from ..config import ConfigError
-from ..ocean import Ocean, build_ocean
+from ..ocean import LocalFrame, Ocean, build_ocean
 from ..resources import check_bytes
 from ..scenario import Scenario
 from .lanes import integrate
@@ -72,12 +72,24 @@ class DriftResult:
         xy = self.final_m[:, :2]
         mean = self.final_m.mean(axis=0)
         radius = np.hypot(*(xy - mean[:2]).T)
+        ship, loss = self.scenario.host_ship, self.scenario.loss
+        mean_lat, mean_lon = LocalFrame(ship.lat_deg, ship.lon_deg).to_latlon(*mean[:2])
+        lkp_lat, lkp_lon = self.scenario.last_known_latlon_deg
         return {
             "scenario": self.scenario.name,
             "n_particles": self.n_particles,
             "seed": self.seed,
+            "time_utc": loss.time_utc,
+            "host_ship_deg": {"lat": ship.lat_deg, "lon": ship.lon_deg},
+            "last_known_position": {
+                "north_m": loss.last_known_north_m,
+                "east_m": loss.last_known_east_m,
+                "lat_deg": lkp_lat,
+                "lon_deg": lkp_lon,
+            },
             "rest_counts": self.rest_counts(),
             "mean_position_m": [float(v) for v in mean],
+            "mean_position_deg": {"lat": float(mean_lat), "lon": float(mean_lon)},
             "covariance_xy_m2": np.cov(xy.T).tolist() if self.n_particles > 1 else [[0, 0], [0, 0]],
             "radius_p95_m": float(np.percentile(radius, 95)),
             "median_time_to_rest_s": float(np.median(self.time_to_rest_s)),
