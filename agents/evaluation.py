@@ -87,6 +87,7 @@ from .reports import (
 )
 from .runner import EpisodeOutcomes, run_episodes
 from .stats import bootstrap, paired_difference
+from .tracks import flown_tracks, write_tracks
 
 __all__ = [
     "FLEET_OUTPUT_FILES",
@@ -188,9 +189,13 @@ class EvaluationResult:
 
 
 def run_evaluation(
-    config: EvaluationConfig, out: str | Path | None = None, progress: bool = True
+    config: EvaluationConfig,
+    out: str | Path | None = None,
+    progress: bool = True,
+    export_tracks: int = 0,
 ) -> EvaluationResult:
-    """Run ``config``'s policies on its episodes; write the results into ``out`` if given."""
+    """Run ``config``'s policies on its episodes; write the results into ``out`` if given, and
+    with ``export_tracks`` = N the first N episodes' flown tracks (:mod:`.tracks`)."""
     started = time.perf_counter()
     if out is not None:
         prepare_output_dir(out)  # fail before the episodes, not after them
@@ -220,6 +225,9 @@ def run_evaluation(
     for name, policy in policies.items():
         with tqdm(total=config.episodes, desc=name, unit="ep", disable=not progress) as bar:
             outcomes[name] = run_episodes(envs[name], policy, seeds, bar)
+    if export_tracks and out is not None:
+        first = seeds[:export_tracks]
+        write_tracks({n: flown_tracks(envs[n], p, first) for n, p in policies.items()}, out)
     times_s = 3600.0 * TIME_GRID_H
     stone = stone_reference(setup, times_s)
     analytic_pt = circular.analytic_pt(times_s)
@@ -248,13 +256,15 @@ def evaluate(
     bootstrap_resamples: int = 2000,
     progress: bool = True,
     cloud: str | Path | None = None,
+    export_tracks: int = 0,
     **env_config: Any,
 ) -> EvaluationResult:
     """The Python face of ``subsearch evaluate``: policies as "a,b" or a list of names.
 
     ``env_config`` holds :class:`~subsearch_env.envs.EnvConfig` fields (``device="auv"``,
     ``cloud_particles=2000``, ...). ``cloud``: a ``subsearch drift`` cloud.npz of the scenario,
-    its particles and seed the env's (:mod:`.cloud_file`).
+    its particles and seed the env's (:mod:`.cloud_file`). ``export_tracks`` = N: the first N
+    episodes' flown tracks of every policy into ``out``'s ``tracks.geojson`` (:mod:`.tracks`).
     """
     names = policies.split(",") if isinstance(policies, str) else list(policies)
     if cloud is not None:
@@ -269,7 +279,7 @@ def evaluate(
         env=env_config,
         cloud=None if cloud is None else str(cloud),
     )
-    return run_evaluation(config, out, progress)
+    return run_evaluation(config, out, progress, export_tracks)
 
 
 # --- fleets: multi_search_v0 scored by team (``subsearch evaluate --devices ...``) -----------
@@ -287,10 +297,16 @@ class FleetEvaluationConfig(Config):
     seed: int = bounded(0, ge=0)
     bootstrap_resamples: int = bounded(2000, ge=100)
     env: EnvConfig = field(default_factory=EnvConfig)  # its device is unused: the fleet is devices
+    cloud: str | None = None  # a subsearch drift cloud.npz as the prior: one target only
 
     def validate(self) -> None:
         from baselines.multi import MULTI_BASELINES
 
+        if self.cloud is not None and self.n_targets != 1:
+            raise ConfigError(
+                f"cloud = {self.cloud!r}: not with n_targets = {self.n_targets} (several "
+                "targets drift together as a convoy, not as the file's one vehicle)"
+            )
         if not self.devices:
             raise ConfigError("devices: must name at least one device, e.g. rov,auv,sonar")
         if not self.policies:
@@ -314,6 +330,7 @@ class FleetEvaluationConfig(Config):
             ["--targets", self.n_targets, "--scenario", self.scenario],
             ["--episodes", self.episodes, "--seed", self.seed],
             ["--bootstrap", self.bootstrap_resamples],
+            ["--cloud", self.cloud] if self.cloud is not None else [],
             env=self.env,  # its device is unused: the fleet is devices
         )
 
@@ -332,10 +349,14 @@ class FleetEvaluationResult:
 
 
 def run_fleet_evaluation(
-    config: FleetEvaluationConfig, out: str | Path | None = None, progress: bool = True
+    config: FleetEvaluationConfig,
+    out: str | Path | None = None,
+    progress: bool = True,
+    export_tracks: int = 0,
 ) -> FleetEvaluationResult:
     """Run ``config``'s fleet policies on the same episodes (seeds ``seed + k``), every device
-    acting each step (:func:`.runner.run_episodes`); write the results into ``out`` if given.
+    acting each step (:func:`.runner.run_episodes`); write the results into ``out`` if given,
+    and with ``export_tracks`` = N the first N episodes' flown tracks (:mod:`.tracks`).
 
     team_results.json (``schema`` :data:`FLEET_SCHEMA`): ``command``, ``config``, ``devices``,
     ``agents``, ``n_targets``, ``horizon_h``, ``time_grid_h``, ``wall_s``; ``policies``: per
@@ -350,7 +371,8 @@ def run_fleet_evaluation(
     if out is not None:
         prepare_output_dir(out)  # fail before the episodes, not after them
     env_kwargs = {k: v for k, v in to_mapping(config.env).items() if k != "device"}
-    env = MultiSearchEnv(config.scenario, config.devices, config.n_targets, **env_kwargs)
+    with given_cloud(config.scenario, config.cloud, config.env):
+        env = MultiSearchEnv(config.scenario, config.devices, config.n_targets, **env_kwargs)
     # every team is built (and a bad model refused) before any episode runs
     teams = {short_name(name): load_team(name, env) for name in config.policies}
     seeds = [config.seed + k for k in range(config.episodes)]
@@ -358,6 +380,9 @@ def run_fleet_evaluation(
     for name, team in teams.items():
         with tqdm(total=config.episodes, desc=name, unit="ep", disable=not progress) as bar:
             outcomes[name] = run_episodes(env, team, seeds, bar)
+    if export_tracks and out is not None:
+        first = seeds[:export_tracks]
+        write_tracks({n: flown_tracks(env, team, first) for n, team in teams.items()}, out)
     policies = {
         name: team_report(o, config.bootstrap_resamples, config.seed)
         for name, o in outcomes.items()
@@ -392,12 +417,15 @@ def evaluate_fleet(
     out: str | Path | None = None,
     bootstrap_resamples: int = 2000,
     progress: bool = True,
+    cloud: str | Path | None = None,
+    export_tracks: int = 0,
     **env_config: Any,
 ) -> FleetEvaluationResult:
     """The Python face of ``subsearch evaluate --devices``: :func:`evaluate`'s for fleets.
 
     ``policies`` and ``devices`` as "a,b" or lists; ``env_config`` holds
-    :class:`~subsearch_env.envs.EnvConfig` fields other than ``device``.
+    :class:`~subsearch_env.envs.EnvConfig` fields other than ``device``. ``cloud`` (one target
+    only) and ``export_tracks`` as in :func:`evaluate`.
     """
 
     def names(value: str | Sequence[str]) -> tuple[str, ...]:
@@ -406,6 +434,8 @@ def evaluate_fleet(
 
     if "device" in env_config:
         raise ConfigError("device: a fleet is named by devices, not device")
+    if cloud is not None:
+        env_config = cloud_env(cloud, env_config)
     config = FleetEvaluationConfig(
         policies=names(policies),
         devices=names(devices),
@@ -415,5 +445,6 @@ def evaluate_fleet(
         seed=seed,
         bootstrap_resamples=bootstrap_resamples,
         env=env_config,
+        cloud=None if cloud is None else str(cloud),
     )
-    return run_fleet_evaluation(config, out, progress)
+    return run_fleet_evaluation(config, out, progress, export_tracks)

@@ -1,4 +1,4 @@
-"""The evaluation's reports: results.json's content, the Markdown summaries and the P(t) plot.
+"""The evaluation's reports: results.json's content, the Markdown summaries and the P(t) plots.
 
 The JSON reports are built here from the episodes' outcomes (:mod:`.runner`) with the
 statistics of :mod:`.stats`; their schema is described in :mod:`.evaluation`. The Markdown and
@@ -26,6 +26,7 @@ from subsearch_env.search.stone import StoneBound
 from .policies import short_name
 from .runner import EpisodeOutcomes
 from .stats import bootstrap, mean_found, paired_difference, wilson
+from .team_plot import TEAM_PT_FILE, plot_team_pt
 
 __all__ = [
     "FLEET_OUTPUT_FILES",
@@ -49,7 +50,7 @@ __all__ = [
 SCHEMA = "subsearch-evaluation/1"
 OUTPUT_FILES = ("results.json", "summary.md", "pt.png")
 FLEET_SCHEMA = "subsearch-team-evaluation/1"
-FLEET_OUTPUT_FILES = ("team_results.json", "team_summary.md")
+FLEET_OUTPUT_FILES = ("team_results.json", "team_summary.md", TEAM_PT_FILE)
 TIME_GRID_H = np.linspace(0.0, 72.0, 289)  # every 15 min over the crew's 72 h (paper Table 1)
 SUCCESS_BY_H = (24.0, 48.0, 72.0)
 REFERENCE = "circular"  # the paper's search: the base of the paired differences
@@ -238,10 +239,11 @@ def write_evaluation(report: dict[str, Any], out: str | Path) -> list[Path]:
 def write_fleet_evaluation(report: dict[str, Any], out: str | Path) -> list[Path]:
     """Write :data:`FLEET_OUTPUT_FILES` of a team_results.json report into ``out``."""
     out = prepare_output_dir(out)
-    results, summary = (out / name for name in FLEET_OUTPUT_FILES)
+    results, summary, figure = (out / name for name in FLEET_OUTPUT_FILES)
     write_text(results, json.dumps(report, indent=2) + "\n")
     write_text(summary, team_summary_markdown(report))
-    return [results, summary]
+    plot_team_pt(report, figure)
+    return [results, summary, figure]
 
 
 def _cell(entry: dict[str, Any], scale: float = 1.0, digits: int = 2) -> str:

@@ -5,7 +5,9 @@
 
 writes ``results.json``, ``summary.md`` and ``pt.png`` into ``--out`` and prints the summary.
 ``--cloud runs/drift/cloud.npz`` searches the cloud that ``subsearch drift`` wrote for the same
-``--scenario`` instead of drifting one (``agents.cloud_file``).
+``--scenario`` instead of drifting one (``agents.cloud_file``); ``--export-tracks N`` also
+writes ``tracks.geojson``, every policy's flown tracks of the first N episodes in WGS84
+lon/lat (``agents.tracks``).
 
 With ``--devices`` the policies are a fleet's, scored by team on multi_search_v0
 (``agents.evaluation.evaluate_fleet``):
@@ -13,7 +15,9 @@ With ``--devices`` the policies are a fleet's, scored by team on multi_search_v0
     subsearch evaluate --policy circular_rings,parallel_sweep_strips,ppo:runs/multi/model.zip \\
         --devices rov,auv,sonar --targets 2 --episodes 200 --out runs/evaluate-fleet
 
-writes ``team_results.json`` and ``team_summary.md`` and prints the summary.
+writes ``team_results.json``, ``team_summary.md`` and ``team_pt.png`` and prints the summary;
+``--cloud`` and ``--export-tracks`` as above (``--cloud`` with one target: several drift
+together as a convoy).
 """
 
 from __future__ import annotations
@@ -23,6 +27,7 @@ import sys
 from pathlib import Path
 
 from agents.evaluation import FLEET_OUTPUT_FILES, OUTPUT_FILES, evaluate, evaluate_fleet
+from agents.tracks import TRACKS_FILE
 from baselines import BASELINES
 from baselines.multi import MULTI_BASELINES
 from subsearch_env.config import ConfigError
@@ -103,7 +108,15 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         default=None,
         metavar="FILE",
         help="the cloud.npz of `subsearch drift` of this --scenario as the prior (a fixed "
-        "scenario, one device): no drift; its particles and seed are the env's",
+        "scenario; with --devices, one target): no drift; its particles and seed are the env's",
+    )
+    parser.add_argument(
+        "--export-tracks",
+        type=seed,  # any integer in [0, 2**63 - 1]
+        default=0,
+        metavar="N",
+        help="also write tracks.geojson: each policy's flown tracks of the first N episodes, "
+        "WGS84 lon/lat (default: 0, none)",
     )
     parser.add_argument(
         "--bootstrap", type=int, default=2000, help="bootstrap resamples of the intervals"
@@ -118,8 +131,11 @@ def run(args: argparse.Namespace) -> int:
     if args.device is None and args.devices is None:
         _searcher_from_instance(args)
     if args.devices is not None:
-        if args.cloud is not None:
-            return _error("--cloud: not with --devices (a fleet's clouds are drifted for it)")
+        if args.cloud is not None and args.targets != 1:
+            return _error(
+                f"--cloud: not with --targets {args.targets} (several targets drift together "
+                "as a convoy, not as the file's one vehicle)"
+            )
         return _run_fleet(args)
     if args.targets != 1:
         return _error("--targets: needs --devices (several targets are searched by a fleet)")
@@ -135,14 +151,17 @@ def run(args: argparse.Namespace) -> int:
             progress=not args.no_progress,
             device=args.device or "rov",
             cloud=args.cloud,
+            export_tracks=args.export_tracks,
             **_particles(args),
         )
     except (ConfigError, ValueError, OSError) as exc:
         return _error(str(exc))
-    return _report(args.out, "summary.md", OUTPUT_FILES, result.report["wall_s"])
+    return _report(args, "summary.md", OUTPUT_FILES, result.report["wall_s"])
 
 
-def _report(out: Path, summary: str, files: tuple[str, ...], wall_s: float) -> int:
+def _report(args: argparse.Namespace, summary: str, files: tuple[str, ...], wall_s: float) -> int:
+    out = args.out
+    files += (TRACKS_FILE,) if args.export_tracks else ()
     print(Path(out, summary).read_text(), end="")
     print(f"wrote {', '.join(str(Path(out, name)) for name in files)}")
     print(f"wall time {wall_s:.0f} s")
@@ -174,11 +193,13 @@ def _run_fleet(args: argparse.Namespace) -> int:
             out=args.out,
             bootstrap_resamples=args.bootstrap,
             progress=not args.no_progress,
+            cloud=args.cloud,
+            export_tracks=args.export_tracks,
             **_particles(args),
         )
     except (ConfigError, ValueError, OSError) as exc:
         return _error(str(exc))
-    return _report(args.out, "team_summary.md", FLEET_OUTPUT_FILES, result.report["wall_s"])
+    return _report(args, "team_summary.md", FLEET_OUTPUT_FILES, result.report["wall_s"])
 
 
 def _searcher_from_instance(args: argparse.Namespace) -> None:

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from agents.evaluation import evaluate
+from agents.evaluation import evaluate, evaluate_fleet
 from subsearch_cli import main
 from subsearch_env import load_scenario, simulate_drift
 from subsearch_env.drift import cache
@@ -207,6 +207,29 @@ def test_evaluate_with_the_cloud_gives_the_results_of_its_drift(
     capsys.readouterr()
 
 
+def test_fleet_evaluate_with_the_cloud_gives_the_results_of_its_drift(
+    drifted: Path, tmp_path: Path, folder: Path, monkeypatch: pytest.MonkeyPatch, capsys
+) -> None:
+    argv = ["evaluate", "--policy", "parallel_sweep_strips", "--devices", "rov,auv"]
+    argv += ["--episodes", "2", "--bootstrap", "200", "--no-progress"]
+    resting_cloud.cache_clear()
+    with monkeypatch.context() as patch:
+        _no_drift(patch)
+        assert main([*argv, "--cloud", str(drifted), "--out", str(tmp_path / "given")]) == 0
+    assert not cache._supplied and not folder.exists()
+    given = json.loads((tmp_path / "given" / "team_results.json").read_text())
+    assert f"--cloud {drifted}" in given["command"] and given["config"]["cloud"] == str(drifted)
+    result = evaluate_fleet(
+        "parallel_sweep_strips", devices="rov,auv", episodes=2, cloud_particles=500,
+        cloud_seed=3, **FAST,
+    )  # fmt: skip
+    for report in (given, result.report):
+        for policy in report["policies"].values():
+            policy.pop("wall_s")
+    assert given["policies"] == result.report["policies"]
+    capsys.readouterr()
+
+
 def _one_line_error(argv: list[str], capsys) -> str:
     assert main(argv) == 2
     err = capsys.readouterr().err
@@ -225,8 +248,9 @@ def test_evaluate_refuses_a_cloud_of_another_scenario_or_no_cloud(
     assert "randomised" in err
     err = _one_line_error([*argv, "--cloud", str(drifted), "--cloud-particles", "400"], capsys)
     assert "cloud_particles = 400" in err and "500" in err
-    err = _one_line_error([*argv, "--cloud", str(drifted), "--devices", "rov,auv"], capsys)
-    assert "--cloud: not with --devices" in err
+    fleet = ["--devices", "rov,auv", "--targets", "2"]
+    err = _one_line_error([*argv, "--cloud", str(drifted), *fleet], capsys)
+    assert "--cloud: not with --targets 2" in err
     with np.load(drifted) as data:
         arrays = dict(data)
     bad = {
