@@ -3,7 +3,8 @@
 ``subsearch evaluate --export-tracks N`` writes ``tracks.geojson``: for each policy and each
 of the first N episodes, every device's path from the host ship to the episode's end as a
 line string (WGS84 lon/lat, :mod:`subsearch_env.geo`), with the mission clock at each vertex,
-and each episode's true target positions as points. An episode draws from its seed alone and
+and each episode's true target positions as points; ``tracks.kml`` is its KML twin for Google
+Earth (:mod:`subsearch_env.kml`). An episode draws from its seed alone and
 the policies act deterministically, so the replay is the evaluated episode: its end time and
 its find are the evaluation's (the tests hold it to that).
 """
@@ -29,10 +30,19 @@ from subsearch_env.geo import (
     track_feature,
     write_geojson,
 )
+from subsearch_env.kml import write_kml
 
-__all__ = ["TRACKS_FILE", "EpisodeTrack", "flown_tracks", "tracks_collection", "write_tracks"]
+__all__ = [
+    "TRACKS_FILE",
+    "TRACKS_KML",
+    "EpisodeTrack",
+    "flown_tracks",
+    "tracks_collection",
+    "write_tracks",
+]
 
 TRACKS_FILE = "tracks.geojson"
+TRACKS_KML = "tracks.kml"
 
 
 @dataclass(frozen=True, eq=False)
@@ -178,6 +188,11 @@ def tracks_collection(tracks: Mapping[str, list[EpisodeTrack]]) -> dict[str, Any
     return feature_collection(features, name=name)
 
 
-def write_tracks(tracks: Mapping[str, list[EpisodeTrack]], out: str | Path) -> Path:
-    """Write :data:`TRACKS_FILE` of ``tracks`` (policy -> episodes) into ``out``."""
-    return write_geojson(Path(out) / TRACKS_FILE, tracks_collection(tracks))
+def write_tracks(tracks: Mapping[str, list[EpisodeTrack]], out: str | Path) -> list[Path]:
+    """Write :data:`TRACKS_FILE` of ``tracks`` (policy -> episodes) and its KML twin
+    (:data:`TRACKS_KML`) into ``out``."""
+    collection = tracks_collection(tracks)
+    return [
+        write_geojson(Path(out) / TRACKS_FILE, collection),
+        write_kml(Path(out) / TRACKS_KML, collection),
+    ]

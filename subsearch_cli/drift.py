@@ -5,7 +5,8 @@
 writes ``cloud.npz``, ``summary.json`` and ``drift.png`` into ``--out`` and prints a summary;
 with ``--geojson`` also ``containment.geojson`` (the last known position, the host ship and the
 50/90/95 % containment regions) and ``probability_grid.geojson`` (the cloud's probability
-grid), in WGS84 lon/lat (:mod:`subsearch_env.geo`). ``cloud.npz`` records the scenario's
+grid), in WGS84 lon/lat (:mod:`subsearch_env.geo`), each with its KML twin for Google Earth
+(:mod:`subsearch_env.kml`). ``cloud.npz`` records the scenario's
 sha256, the seed, the particle count and the drift code's stamp, so that ``subsearch evaluate
 --scenario ionian --cloud runs/drift/cloud.npz`` can search it without drifting again.
 """
@@ -30,7 +31,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--geojson",
         action="store_true",
-        help="also write containment.geojson and probability_grid.geojson (WGS84 lon/lat)",
+        help="also write containment.geojson and probability_grid.geojson (WGS84 lon/lat) "
+        "and their KML twins",
     )
 
 
@@ -63,11 +65,15 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _write_geojson(result, grid, out):  # noqa: ANN001, ANN202
+    """The GeoJSON products and their KML twins."""
     from subsearch_env.geo import drift_collection, grid_collection, write_geojson
+    from subsearch_env.kml import write_kml
 
-    return [
-        write_geojson(
-            out / "containment.geojson", drift_collection(result.scenario, grid, result.final_m)
-        ),
-        write_geojson(out / "probability_grid.geojson", grid_collection(result.scenario, grid)),
-    ]
+    written = []
+    for name, collection in (
+        ("containment", drift_collection(result.scenario, grid, result.final_m)),
+        ("probability_grid", grid_collection(result.scenario, grid)),
+    ):
+        written.append(write_geojson(out / f"{name}.geojson", collection))
+        written.append(write_kml(out / f"{name}.kml", collection))
+    return written

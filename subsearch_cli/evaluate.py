@@ -7,7 +7,7 @@ writes ``results.json``, ``summary.md`` and ``pt.png`` into ``--out`` and prints
 ``--cloud runs/drift/cloud.npz`` searches the cloud that ``subsearch drift`` wrote for the same
 ``--scenario`` instead of drifting one (``agents.cloud_file``); ``--export-tracks N`` also
 writes ``tracks.geojson``, every policy's flown tracks of the first N episodes in WGS84
-lon/lat (``agents.tracks``).
+lon/lat, and its KML twin ``tracks.kml`` (``agents.tracks``).
 
 With ``--devices`` the policies are a fleet's, scored by team on multi_search_v0
 (``agents.evaluation.evaluate_fleet``):
@@ -27,7 +27,7 @@ import sys
 from pathlib import Path
 
 from agents.evaluation import FLEET_OUTPUT_FILES, OUTPUT_FILES, evaluate, evaluate_fleet
-from agents.tracks import TRACKS_FILE
+from agents.tracks import TRACKS_FILE, TRACKS_KML
 from baselines import BASELINES
 from baselines.multi import MULTI_BASELINES
 from subsearch_env.config import ConfigError
@@ -115,8 +115,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         type=seed,  # any integer in [0, 2**63 - 1]
         default=0,
         metavar="N",
-        help="also write tracks.geojson: each policy's flown tracks of the first N episodes, "
-        "WGS84 lon/lat (default: 0, none)",
+        help="also write tracks.geojson (and tracks.kml): each policy's flown tracks of the "
+        "first N episodes, WGS84 lon/lat (default: 0, none)",
     )
     parser.add_argument(
         "--bootstrap", type=int, default=2000, help="bootstrap resamples of the intervals"
@@ -161,7 +161,7 @@ def run(args: argparse.Namespace) -> int:
 
 def _report(args: argparse.Namespace, summary: str, files: tuple[str, ...], wall_s: float) -> int:
     out = args.out
-    files += (TRACKS_FILE,) if args.export_tracks else ()
+    files += (TRACKS_FILE, TRACKS_KML) if args.export_tracks else ()
     print(Path(out, summary).read_text(), end="")
     print(f"wrote {', '.join(str(Path(out, name)) for name in files)}")
     print(f"wall time {wall_s:.0f} s")

@@ -61,7 +61,8 @@ def _geometry_lonlat(geometry, frame: LocalFrame) -> dict[str, Any]:  # noqa: AN
     def to_lonlat(xy: np.ndarray) -> np.ndarray:
         return _lonlat(frame, xy[:, 1], xy[:, 0])
 
-    return mapping(shapely.transform(geometry, to_lonlat))
+    # two contour vertices may round to one point: kept once
+    return mapping(shapely.remove_repeated_points(shapely.transform(geometry, to_lonlat)))
 
 
 def _feature(geometry: dict[str, Any], properties: dict[str, Any]) -> dict[str, Any]:

@@ -11,7 +11,7 @@ from shapely.geometry import shape
 
 from agents.evaluation import FLEET_OUTPUT_FILES, evaluate, evaluate_fleet
 from agents.team_plot import TEAM_PT_FILE, team_pt_figure
-from agents.tracks import TRACKS_FILE
+from agents.tracks import TRACKS_FILE, TRACKS_KML
 from subsearch_cli import main
 
 FAST = {"cloud_particles": 2000, "bootstrap_resamples": 200, "progress": False}
@@ -52,6 +52,20 @@ def test_exported_tracks_are_the_evaluated_episodes(tmp_path: Path) -> None:
     for feature in targets:
         target = shape(feature["geometry"])
         assert abs(target.x - 17.52) < 0.1 and abs(target.y - 39.01) < 0.1  # near the LKP
+    # the KML twin, read back by fastkml: the same lines
+    placemarks = _kml_placemarks(tmp_path / TRACKS_KML)
+    features = json.loads((tmp_path / TRACKS_FILE).read_text())["features"]
+    assert len(placemarks) == len(features) == len(targets) + len(tracks)
+    for placemark, feature in zip(placemarks, features):
+        kml_coords = np.array(shape(placemark.geometry).coords)
+        np.testing.assert_allclose(kml_coords, shape(feature["geometry"]).coords, atol=1e-7)
+
+
+def _kml_placemarks(path: Path) -> list:
+    from fastkml import KML
+
+    (document,) = KML.parse(path).features
+    return list(document.features)
 
 
 def test_fleet_draws_pt_and_exports_every_devices_track(tmp_path: Path) -> None:
@@ -60,7 +74,7 @@ def test_fleet_draws_pt_and_exports_every_devices_track(tmp_path: Path) -> None:
         out=tmp_path, export_tracks=1, **FAST,
     )  # fmt: skip
     names = sorted(p.name for p in tmp_path.iterdir())
-    assert names == sorted((*FLEET_OUTPUT_FILES, TRACKS_FILE)) and TEAM_PT_FILE in names
+    assert names == sorted((*FLEET_OUTPUT_FILES, TRACKS_FILE, TRACKS_KML)) and TEAM_PT_FILE in names
     tracks, targets = _tracks(tmp_path)
     assert len(targets) == 2  # the episode's two targets, once
     assert [(t["properties"]["policy"], t["properties"]["device"]) for t in tracks] == [

@@ -208,7 +208,8 @@ def test_drift_cli_writes_geojson_and_both_kinds_of_position(tmp_path: Path, cap
     argv = ["drift", "--particles", "400", "--trajectories", "2", "--geojson", "--out", str(out)]
     assert main(argv) == 0
     printed = capsys.readouterr().out
-    for name in ("drift.png", "containment.geojson", "probability_grid.geojson"):
+    products = ["drift.png", "containment.geojson", "probability_grid.geojson"]
+    for name in [*products, "containment.kml", "probability_grid.kml"]:
         assert (out / name).is_file() and name in printed
     summary = json.loads((out / "summary.json").read_text())
     lkp = summary["last_known_position"]
@@ -217,3 +218,18 @@ def test_drift_cli_writes_geojson_and_both_kinds_of_position(tmp_path: Path, cap
     assert summary["mean_position_deg"]["lon"] == pytest.approx(17.52, abs=0.05)
     regions = json.loads((out / "containment.geojson").read_text())["features"][2:]
     assert all(shape(f["geometry"]).is_valid for f in regions)
+    # the KML twins, read back by fastkml: the same regions, named
+    from fastkml import KML
+
+    (document,) = KML.parse(out / "containment.kml").features
+    placemarks = list(document.features)
+    assert [p.name for p in placemarks[2:]] == [
+        "95% containment",
+        "90% containment",
+        "50% containment",
+    ]
+    for placemark, feature in zip(placemarks[2:], regions):
+        assert shape(placemark.geometry).equals_exact(shape(feature["geometry"]), 1e-7)
+    (cells,) = KML.parse(out / "probability_grid.kml").features
+    grid = json.loads((out / "probability_grid.geojson").read_text())
+    assert len(list(cells.features)) == len(grid["features"])

@@ -214,6 +214,7 @@ def drift_figure(
     ax.set_ylabel("latitude (deg N)")
     ax.ticklabel_format(useOffset=False)
     ax.set_title(drift_title(result), fontsize=10)
-    ax.legend(handles=handles, loc="upper right", fontsize=7, framealpha=0.85)
+    # below the map, where it hides none of it
+    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=3, fontsize=7)
     fig.tight_layout()
     return fig
