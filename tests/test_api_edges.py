@@ -298,7 +298,8 @@ def test_eval_results_are_written_atomically(
 ) -> None:
     from agents import reports
 
-    report = {"policies": {}}
+    report = {"policies": {}, "time_grid_h": [0.0, 1.0], "horizon_h": 1.0, "n_targets": 1}
+    report |= {"config": {"scenario": "ionian", "episodes": 1}, "devices": ["rov"]}  # team_pt.png
     monkeypatch.setattr(reports, "team_summary_markdown", lambda r: "# old\n")
     reports.write_fleet_evaluation(report, tmp_path)
     before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
