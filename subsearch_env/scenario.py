@@ -561,8 +561,9 @@ def _without_other_lkp(base: dict, changes: dict) -> dict:
     loss, base_loss = changes.get("loss"), base.get("loss")
     if not isinstance(loss, dict) or not isinstance(base_loss, dict):
         return base
+    named = {key for key, value in loss.items() if value is not None}
     for given, other in (_LKP_KEYS, _LKP_KEYS[::-1]):
-        if set(given) & set(loss):
+        if set(given) & named:
             base_loss = {k: v for k, v in base_loss.items() if k not in other}
     return {**base, "loss": base_loss}
 
