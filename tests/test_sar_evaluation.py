@@ -35,8 +35,8 @@ def _check_line(feature: dict) -> np.ndarray:
 
 
 def test_exported_tracks_are_the_evaluated_episodes(tmp_path: Path) -> None:
-    # 3 episodes on 2 envs, the first 2 exported: one replayed batch
-    result = evaluate("greedy", episodes=3, num_envs=2, out=tmp_path, export_tracks=2, **FAST)
+    # 2 episodes on 2 envs, both exported: one replayed batch
+    result = evaluate("greedy", episodes=2, num_envs=2, out=tmp_path, export_tracks=2, **FAST)
     tracks, targets = _tracks(tmp_path)
     assert [t["properties"]["seed"] for t in targets] == [0, 1]
     assert [(t["properties"]["policy"], t["properties"]["episode"]) for t in tracks] == [

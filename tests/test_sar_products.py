@@ -97,8 +97,8 @@ def test_containment_regions_follow_the_gaussian_law() -> None:
         region = grid.region(share)
         radius = sigma * math.sqrt(-2.0 * math.log(1.0 - share))
         assert region.is_valid and region.geom_type == "Polygon" and region.exterior.is_ccw
-        assert region.area == pytest.approx(math.pi * radius**2, rel=0.06)
-        assert grid.share_inside(region, xy[:, 0], xy[:, 1]) == pytest.approx(share, abs=0.02)
+        assert region.area == pytest.approx(math.pi * radius**2, rel=0.04)
+        assert grid.share_inside(region, xy[:, 0], xy[:, 1]) == pytest.approx(share, abs=0.005)
         centre = region.centroid  # x east, y north
         assert (centre.y, centre.x) == pytest.approx((1500.0, 2000.0), abs=60.0)
 
@@ -135,7 +135,8 @@ def test_geojson_round_trip(tmp_path: Path, ionian: Scenario) -> None:
             assert _near(ring, lkp, 10.0)
         share = feature["properties"]["share"]
         inside = np.mean([region.contains(p) for p in map(_point, lon[::10], lat[::10])])
-        assert inside == pytest.approx(share, abs=0.04)  # the points, through the frame
+        assert inside == pytest.approx(share, abs=0.02)  # the points, through the frame
+        assert feature["properties"]["particles_inside"] == pytest.approx(share, abs=0.005)
         areas.append(feature["properties"]["area_km2"])
     assert areas == sorted(areas, reverse=True)  # 95 % first, widest
 

@@ -7,9 +7,11 @@ it is a binned kernel density estimate: the histogram convolved with a Gaussian 
 each axis is Scott's rule, h = n^(-1/6) sigma (Scott 1992), over a margin wide enough that no
 mass is lost at the grid's edge.
 
-The p containment region is the highest-density region of that density: the cells of highest
-density that together hold p of the probability, outlined by the density's contour at the
-level where their sum reaches p (:meth:`ProbabilityGrid.region`, contoured by ``contourpy``,
+The p containment region is the highest-density region of that density, where it exceeds the
+level f_p that the density at a share p of the particles exceeds (Hyndman 1996, "Computing
+and graphing highest density regions": f_p is the (1 - p) quantile of the density at the
+sample points), so that it holds p of the simulated resting positions. Its outline is the
+density's contour at f_p (:meth:`ProbabilityGrid.region`, contoured by ``contourpy``,
 matplotlib's contouring, as shapely polygons, holes included). Regions are in metres, shapely
 x east and y north of the host ship, so that they map onto (lon, lat) in that order.
 """
@@ -47,6 +49,7 @@ class ProbabilityGrid:
     density: NDArray[np.float64]  # (R, C) the smoothed probability of each cell; sums to 1
     n_particles: int
     bandwidth_m: tuple[float, float]  # the kernel's width (north, east)
+    point_density: NDArray[np.float64]  # (N,) the density at each particle, interpolated
 
     @property
     def cell_m(self) -> float:
@@ -61,12 +64,10 @@ class ProbabilityGrid:
         return 0.5 * (self.east_edges_m[1:] + self.east_edges_m[:-1])
 
     def level(self, share: float) -> float:
-        """The density above which the densest cells hold ``share`` of the probability."""
+        """The density f_p of the ``share`` region: exceeded at that share of the particles."""
         if not 0.0 < share < 1.0:
             raise ValueError(f"share = {share!r}: must be in (0, 1)")
-        ranked = np.sort(self.density, axis=None)[::-1]
-        held = np.cumsum(ranked)
-        return float(ranked[min(int(np.searchsorted(held, share)), ranked.size - 1)])
+        return float(np.quantile(self.point_density, 1.0 - share))
 
     def region(self, share: float):  # noqa: ANN201 - a shapely (Multi)Polygon
         """The ``share`` containment region, a shapely (Multi)Polygon in metres (x east, y
@@ -98,6 +99,7 @@ class ProbabilityGrid:
 
 def probability_grid(positions_m: ArrayLike) -> ProbabilityGrid:
     """The probability grid of resting positions (N, 2+): metres north, east of the ship."""
+    from scipy.interpolate import RegularGridInterpolator
     from scipy.ndimage import gaussian_filter
 
     xy = np.asarray(positions_m, dtype=np.float64)[:, :2]
@@ -121,6 +123,12 @@ def probability_grid(positions_m: ArrayLike) -> ProbabilityGrid:
     probability = counts / n
     density = gaussian_filter(probability, sigma=sigma_m / cell_m, mode="constant", truncate=4.0)
     density /= density.sum()
+    north_centres = 0.5 * (north_edges[1:] + north_edges[:-1])
+    east_centres = 0.5 * (east_edges[1:] + east_edges[:-1])
+    # linear between the cells' centres, as the contour is drawn
+    at_points = RegularGridInterpolator(
+        (north_centres, east_centres), density, bounds_error=False, fill_value=0.0
+    )(xy)
     return ProbabilityGrid(
         north_edges_m=north_edges,
         east_edges_m=east_edges,
@@ -128,4 +136,5 @@ def probability_grid(positions_m: ArrayLike) -> ProbabilityGrid:
         density=density,
         n_particles=n,
         bandwidth_m=(float(sigma_m[0]), float(sigma_m[1])),
+        point_density=at_points,
     )
