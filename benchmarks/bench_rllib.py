@@ -10,8 +10,9 @@ for every backend: ``--batch`` decisions, then 5 epochs in minibatches of 1024. 
 the same ``--envs`` envs over its env runners (half a CPU each) and learns in the driver.
 Each backend runs one iteration untimed (kernel loading, the scenes' drift, torch's warm-up),
 then ``--iterations`` timed ones; the figure is env steps per second of training, sampling and
-learning together. Everything runs in one process, one backend after the other, so that the
-ratios to SB3 hold on a machine whose speed varies.
+learning together. Everything runs in one process, one backend after the other, SB3 first and
+again last: the ratios to SB3 hold on a machine whose speed varies, and the two SB3 figures
+show how much it varied.
 """
 
 from __future__ import annotations
@@ -116,6 +117,9 @@ def main() -> None:
         print(f"{key}: {rows[key]:,.0f} env steps/s ({rows[key] / rows['sb3']:.2f} x sb3)",
               flush=True)  # fmt: skip
     ray.shutdown()
+    # SB3 again: a machine whose speed drifted during the run shows it here
+    rows["sb3_again"] = sb3_steps_per_s(config, args.envs, args.batch, args.iterations)
+    print(f"sb3 again: {rows['sb3_again']:,.0f} env steps/s", flush=True)
     report = {
         "steps_per_s": rows,
         "ratio_to_sb3": {k: v / rows["sb3"] for k, v in rows.items()},
