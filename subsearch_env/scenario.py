@@ -486,7 +486,7 @@ def shipped_scenarios() -> list[str]:
     return sorted(
         p.stem
         for p in _shipped_dir().glob("*.yaml")
-        if p.stem not in ("devices", "generator") and not p.stem.startswith("ppo_")
+        if p.stem not in ("devices", "generator") and not p.stem.startswith(("ppo_", "rllib_"))
     )
 
 

@@ -23,6 +23,7 @@ __all__ = ["COLD_COMPILE", "compile_if_cold", "warm_kernels"]
 _PACKAGE = __package__ or "subsearch_env"  # also when run as __main__
 _PARTICLES = 200  # enough for a cloud, a belief and a few searching steps; types are all
 # that matters to the compiler, and they do not depend on the size
+_warmed = False  # compile_if_cold ran in this process
 _SAY_AFTER_S = 3.0  # loading every kernel from the cache takes ~1 s on 2 cores
 # an empty cache's compile of the drift and env kernels: 101-152 s on 2 cores, 4-5 min on
 # heavily loaded ones (README, docs/benchmarks.md "Compiling the kernels")
@@ -94,16 +95,39 @@ def _cached_kernels() -> list[Dispatcher]:
 
 
 def compile_if_cold() -> float | None:
-    """Where numba's cache of the kernels is empty or stale, compile them now, saying so in one
-    stderr line with the time it took; returns those seconds, or None (nothing said) when the
-    cache is warm, so that a first run does not sit silent for minutes."""
+    """Where numba's cache of the kernels looks empty or stale, compile them now; when that
+    takes longer than loading ever does, say so in one stderr line with the time it took.
+    Returns those seconds, or None (nothing said). Once per process.
+
+    The staleness check is a guess (a stale index may belong to a kernel the warm-up does not
+    run, which loads in a second): the line is said only once the compile outlasts a load.
+    """
+    global _warmed
+    if _warmed:
+        return None
     kernels = _cached_kernels()
     if not kernels or not _cache_looks_stale(kernels):
         return None
-    print(f"compiling the kernels once ({COLD_COMPILE})...", end="", file=sys.stderr, flush=True)
+    said = threading.Event()
+
+    def say() -> None:
+        print(f"compiling the kernels once ({COLD_COMPILE})...", end="", file=sys.stderr,
+              flush=True)  # fmt: skip
+        said.set()
+
+    timer = threading.Timer(_SAY_AFTER_S, say)
     start = time.perf_counter()
-    _run_kernels()
+    timer.start()
+    try:
+        _run_kernels()
+    finally:
+        timer.cancel()
+        if timer.is_alive():
+            timer.join()
+    _warmed = True
     elapsed_s = time.perf_counter() - start
+    if not said.is_set():
+        return None
     print(f" done in {elapsed_s:.0f} s", file=sys.stderr, flush=True)
     return elapsed_s
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -61,13 +62,32 @@ def test_a_cold_cache_says_it_compiles_and_how_long(
     monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
 ) -> None:
     ran = []
-    monkeypatch.setattr(warmup, "_run_kernels", lambda: ran.append(1))
+
+    def slow_compile() -> None:
+        time.sleep(0.3)
+        ran.append(1)
+
+    monkeypatch.setattr(warmup, "_run_kernels", slow_compile)
+    monkeypatch.setattr(warmup, "_SAY_AFTER_S", 0.05)  # a compile outlasts a load
+    monkeypatch.setattr(warmup, "_warmed", False)
     monkeypatch.setattr(warmup, "_cache_looks_stale", lambda kernels: True)
     assert warmup.compile_if_cold() is not None and ran == [1]
     err = capsys.readouterr().err
     assert err.count("\n") == 1
     assert err.startswith(f"compiling the kernels once ({warmup.COLD_COMPILE})... done in ")
     assert err.rstrip().endswith(" s")
+    assert warmup.compile_if_cold() is None and ran == [1]  # once per process
+    monkeypatch.setattr(warmup, "_warmed", False)
     monkeypatch.setattr(warmup, "_cache_looks_stale", lambda kernels: False)
     assert warmup.compile_if_cold() is None and ran == [1]
+    assert capsys.readouterr().err == ""
+
+
+def test_a_stale_guess_that_loads_at_once_says_nothing(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    monkeypatch.setattr(warmup, "_run_kernels", lambda: None)
+    monkeypatch.setattr(warmup, "_warmed", False)
+    monkeypatch.setattr(warmup, "_cache_looks_stale", lambda kernels: True)
+    assert warmup.compile_if_cold() is None
     assert capsys.readouterr().err == ""
