@@ -17,7 +17,7 @@ from subsearch_env import sensitivity_cli
 from subsearch_env.config import ConfigError
 from subsearch_env.search import devices_cli
 
-from . import benchmark, demo, drift, evaluate, scenario, train
+from . import benchmark, demo, drift, evaluate, scenario, telemetry, train
 from .args import positive_int, writable_dir
 
 __all__ = ["build_parser", "main", "positive_int", "writable_dir"]
@@ -38,6 +38,7 @@ COMMANDS: dict[str, tuple[ModuleType, str]] = {
     ),
     "demo": (demo, "the main job on the built-in default scenario"),
     "scenario": (scenario, "draw a problem instance (scenario + device or fleet) by seed"),
+    "telemetry": (telemetry, "what a report interval costs a search: cloud, bound, time to find"),
 }
 
 

@@ -248,6 +248,10 @@ class UncertaintyConfig(Config):
     current_dir_std_deg: float = bounded(15.0, ge=0.0, le=180.0)
     wave_height_rel_std: float = bounded(0.2, ge=0.0, le=2.0)
     noise_intensity: float = bounded(0.002, ge=0.0, le=1.0)
+    # The last fix's horizontal error (1 sigma a component) and the cruise speed's; zero: exact
+    # (drawn only where set, so a scenario without them keeps its bits). subsearch_env.telemetry
+    position_std_m: float = bounded(0.0, ge=0.0, le=10000.0)
+    cruise_speed_std_mps: float = bounded(0.0, ge=0.0, le=20.0)
     paper_stokes_range_mps: tuple[float, float] = (-1.0, 1.0)
     paper_current_range_mps: tuple[float, float] = (-1.0, 1.0)
     paper_wind_range_mps: tuple[float, float] = (-0.87, 1.0)

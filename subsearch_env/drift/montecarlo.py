@@ -195,10 +195,15 @@ def sample_release(
         ) * rng.standard_normal(n)
     cruise_s = rng.uniform(0.0, loss.time_since_contact_s, n)
     along = np.stack([np.cos(heading), np.sin(heading)], 1)
+    speed = np.full(n, loss.cruise_speed_mps)  # the same bits as the scalar's products
+    if unc.cruise_speed_std_mps > 0.0:  # drawn only where set: the other scenarios keep bits
+        speed = np.maximum(0.0, speed + unc.cruise_speed_std_mps * rng.standard_normal(n))
     xy = (
         np.array([loss.last_known_north_m, loss.last_known_east_m])
-        + (loss.cruise_speed_mps * cruise_s)[:, None] * along
+        + (speed * cruise_s)[:, None] * along
     )
+    if unc.position_std_m > 0.0:
+        xy = xy + unc.position_std_m * rng.standard_normal((n, 2))
     seafloor_m = ocean.depth_at(xy[:, 0], xy[:, 1])
     if np.any(seafloor_m <= 0.0):
         raise ConfigError(
@@ -210,7 +215,7 @@ def sample_release(
     state = np.zeros((n, 6))
     state[:, 0:2] = xy
     state[:, 2] = depth
-    state[:, 3:5] = loss.cruise_speed_mps * along  # still coasting when the power fails
+    state[:, 3:5] = speed[:, None] * along  # still coasting when the power fails
 
     if unc.mode == "paper":
 
