@@ -55,6 +55,7 @@ __all__ = [
     "DEFAULT_INTERVALS_S",
     "DEFAULT_POLICIES",
     "DEFAULT_REPORTS",
+    "ERROR_FIELDS",
     "SCHEMA",
     "TelemetryStudyConfig",
     "cloud_spread",
@@ -66,6 +67,11 @@ SCHEMA = "subsearch-telemetry/1"
 DEFAULT_INTERVALS_S = (60.0, 300.0, 900.0, 1800.0, 3600.0, 10800.0)
 DEFAULT_REPORTS = (("position",), ("position", "depth", "heading"))
 DEFAULT_POLICIES = ("greedy", "planner", "ppo:agents/models/ppo_generalist.zip")
+# the report errors, as TelemetryConfig and the command line name them
+ERROR_FIELDS = (
+    "position_error_m", "depth_error_m", "heading_error_deg", "speed_error_mps",
+    "current_speed_error_rel", "current_dir_error_deg",
+)  # fmt: skip
 CONTAINMENT = 0.9
 RADIUS_QUANTILE = 0.95
 
@@ -84,6 +90,8 @@ class TelemetryStudyConfig(Config):
     depth_error_m: float = TelemetryConfig().depth_error_m
     heading_error_deg: float = TelemetryConfig().heading_error_deg
     speed_error_mps: float = TelemetryConfig().speed_error_mps
+    current_speed_error_rel: float = TelemetryConfig().current_speed_error_rel
+    current_dir_error_deg: float = TelemetryConfig().current_dir_error_deg
     policies: tuple[str, ...] = DEFAULT_POLICIES
     episodes: int = bounded(200, ge=1)
     seed: int = bounded(0, ge=0)  # the scenario's first episode seed (a suite's: its own)
@@ -120,11 +128,8 @@ class TelemetryStudyConfig(Config):
 
     def telemetry(self, interval_s: float, reports: Sequence[str]) -> TelemetryConfig:
         """The telemetry of one cell."""
-        return TelemetryConfig(
-            report_interval_s=interval_s, reports=tuple(reports),
-            position_error_m=self.position_error_m, depth_error_m=self.depth_error_m,
-            heading_error_deg=self.heading_error_deg, speed_error_mps=self.speed_error_mps,
-        )  # fmt: skip
+        errors = {name: getattr(self, name) for name in ERROR_FIELDS}
+        return TelemetryConfig(report_interval_s=interval_s, reports=tuple(reports), **errors)
 
     @property
     def command(self) -> str:
@@ -139,7 +144,7 @@ class TelemetryStudyConfig(Config):
         for reports in self.reports:
             words += ["--reports", ",".join(reports)]
         defaults = TelemetryStudyConfig()
-        for name in ("position_error_m", "depth_error_m", "heading_error_deg", "speed_error_mps"):
+        for name in ERROR_FIELDS:
             if getattr(self, name) != getattr(defaults, name):
                 words += [f"--{name.replace('_', '-')}", f"{getattr(self, name):g}"]
         words += ["--policy", ",".join(self.policies), "--episodes", str(self.episodes)]
@@ -156,7 +161,9 @@ def cloud_spread(
     distance_m = np.hypot(*(cloud_xy - cloud_xy.mean(axis=0)).T)
     radius_m = float(np.quantile(distance_m, RADIUS_QUANTILE))
     mass = np.sort(prior.ravel())[::-1]
-    cells = int(np.searchsorted(np.cumsum(mass), CONTAINMENT * mass.sum())) + 1
+    # a relative slack: nine cells of 0.1 sum to 0.8999..., and hold 90 %
+    need = CONTAINMENT * mass.sum() * (1.0 - 1e-12)
+    cells = int(np.searchsorted(np.cumsum(mass), need)) + 1
     return radius_m, cells * cell_area_m2 / 1e6
 
 

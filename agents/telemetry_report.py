@@ -59,8 +59,11 @@ def _cases_line(report: dict[str, Any]) -> str:
         f"same in every cell), {config['cloud_particles']:,} Monte Carlo particles; position "
         f"fix error {config['position_error_m']:g} m, reported depth "
         f"{config['depth_error_m']:g} m, heading {config['heading_error_deg']:g}°, speed "
-        f"{config['speed_error_mps']:g} m/s (1 sigma). Wall time {report['wall_s']:.0f} s on "
-        f"{report['workers']} worker(s); code {report['code_version']}."
+        f"{config['speed_error_mps']:g} m/s, current "
+        f"{100 * config['current_speed_error_rel']:g} % and {config['current_dir_error_deg']:g}° "
+        "(1 sigma; what a set does not report keeps the scenario's spread). Wall time "
+        f"{report['wall_s']:.0f} s on {report['workers']} worker(s); code "
+        f"{report['code_version']}."
     )
 
 
@@ -152,8 +155,10 @@ def plot_telemetry(report: dict[str, Any], path: Path) -> None:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import NullLocator
 
     policies = report["policies"]
+    intervals = sorted({r["interval_s"] for r in report["rows"]})
     labels = list(dict.fromkeys(r["label"] for r in report["rows"]))
     fig, axes = plt.subplots(
         1, len(policies), figsize=(4.2 * len(policies), 4.2), sharey=True, squeeze=False
@@ -174,9 +179,12 @@ def plot_telemetry(report: dict[str, Any], path: Path) -> None:
             ax.plot(x, [r["bound_h"] for r in rows], ls="--", lw=1, color=color,
                     label=f"Stone's bound, {label}")  # fmt: skip
         ax.set_xscale("log")
-        ax.set_xlabel("report interval (min)")
+        ax.set_xticks([s / 60.0 for s in intervals], [_duration(s) for s in intervals])
+        ax.xaxis.set_minor_locator(NullLocator())
+        ax.set_xlabel("report interval")
         ax.set_title(name)
-        ax.grid(alpha=0.3, which="both")
+        ax.tick_params(axis="x", labelrotation=45)
+        ax.grid(alpha=0.3)
     axes[0][0].set_ylabel("restricted mean time to find (h)")
     axes[0][0].legend(fontsize=7)
     cases = report["cases"]

@@ -21,6 +21,7 @@ from agents.telemetry import (
     DEFAULT_INTERVALS_S,
     DEFAULT_POLICIES,
     DEFAULT_REPORTS,
+    ERROR_FIELDS,
     telemetry_study,
 )
 from agents.telemetry_report import TELEMETRY_FILES
@@ -96,6 +97,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         ("depth-error-m", "a depth report's error, m", defaults.depth_error_m),
         ("heading-error-deg", "a heading report's error, degrees", defaults.heading_error_deg),
         ("speed-error-mps", "a speed report's error, m/s", defaults.speed_error_mps),
+        (
+            "current-speed-error-rel", "a current report's speed error, relative",
+            defaults.current_speed_error_rel,
+        ),
+        (
+            "current-dir-error-deg", "a current report's direction error, degrees",
+            defaults.current_dir_error_deg,
+        ),
     ):
         parser.add_argument(f"--{name}", type=_non_negative, default=value, help=unit)
     parser.add_argument(
@@ -134,10 +143,7 @@ def run(args: argparse.Namespace) -> int:
             device=args.device,
             intervals_s=args.intervals,
             reports=tuple(args.reports) if args.reports else DEFAULT_REPORTS,
-            position_error_m=args.position_error_m,
-            depth_error_m=args.depth_error_m,
-            heading_error_deg=args.heading_error_deg,
-            speed_error_mps=args.speed_error_mps,
+            **{name: getattr(args, name) for name in ERROR_FIELDS},
             policies=tuple(p.strip() for p in args.policy.split(",") if p.strip()),
             episodes=args.episodes,
             seed=args.seed,
