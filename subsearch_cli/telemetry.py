@@ -74,18 +74,20 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     where = parser.add_mutually_exclusive_group()
     where.add_argument(
         "--scenario", default="ionian",
-        help="a shipped scenario, a scenario YAML or an instance file (subsearch scenario)",
+        help="a shipped scenario, a scenario YAML or an instance file (subsearch scenario; "
+        "default: %(default)s)",
     )  # fmt: skip
     where.add_argument("--suite", default=None, help="a single-device suite (val, test) or file")
     parser.add_argument(
-        "--scenarios", type=positive_int, default=10, help="with --suite: its first N entries"
+        "--scenarios", type=positive_int, default=10,
+        help="with --suite: its first N entries (default: %(default)s)",
     )
     parser.add_argument(
         "--device", default=None, help="with --scenario: the searcher (default: the file's, rov)"
     )
     parser.add_argument(
         "--intervals", type=_intervals, default=DEFAULT_INTERVALS_S, metavar="S[,S...]",
-        help="report intervals, seconds",
+        help="report intervals, seconds (default: 60,300,900,1800,3600,10800)",
     )  # fmt: skip
     parser.add_argument(
         "--reports", type=_reports, action="append", default=None, metavar="NAME[,NAME...]",
@@ -106,16 +108,24 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
             defaults.current_dir_error_deg,
         ),
     ):
-        parser.add_argument(f"--{name}", type=_non_negative, default=value, help=unit)
+        parser.add_argument(
+            f"--{name}", type=_non_negative, default=value, help=f"{unit} (default: %(default)s)"
+        )
     parser.add_argument(
         "--policy", default=",".join(DEFAULT_POLICIES), metavar="NAME[,NAME...]",
-        help="the policies to run",
+        help="the policies to run (default: %(default)s)",
     )  # fmt: skip
     parser.add_argument(
-        "--episodes", type=positive_int, default=200, help="episodes per cell and policy"
+        "--episodes", type=positive_int, default=200,
+        help="episodes per cell and policy (default: %(default)s)",
     )
-    parser.add_argument("--seed", type=seed, default=0, help="with --scenario: first episode seed")
-    parser.add_argument("--out", type=Path, default=Path("runs/telemetry"), help="output folder")
+    parser.add_argument(
+        "--seed", type=seed, default=0, help="with --scenario: first episode seed (default: 0)"
+    )
+    parser.add_argument(
+        "--out", type=Path, default=Path("runs/telemetry"),
+        help="output folder (default: %(default)s)",
+    )  # fmt: skip
     parser.add_argument(
         "--workers", type=positive_int, default=None,
         help=f"worker processes, one cell each at a time (default: the usable cores, "
@@ -123,10 +133,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )  # fmt: skip
     parser.add_argument(
         "--cloud-particles", type=positive_int, default=20000,
-        help="Monte Carlo particles of each cell's prior",
+        help="Monte Carlo particles of each cell's prior (default: %(default)s)",
     )  # fmt: skip
     parser.add_argument(
-        "--bootstrap", type=positive_int, default=2000, help="bootstrap resamples of the intervals"
+        "--bootstrap", type=positive_int, default=2000,
+        help="bootstrap resamples of the intervals (default: %(default)s)",
     )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
 
