@@ -409,6 +409,20 @@ def _plan_scale(cell_m: float, reach_m: float, cells: int) -> float:
     return scale
 
 
+
+def _block_sums(p: NDArray, block_x: NDArray, block_y: NDArray) -> NDArray[np.float64]:
+    """The mass of each coarse block (C, C) of the fine grid ``p``. A grid narrower than the
+    coarse map has empty blocks (repeated bounds, the last one the grid's size), which hold 0:
+    ``reduceat`` alone would read past the grid, or count a neighbour's cell."""
+    sums = p
+    for axis, bounds in ((0, block_x), (1, block_y)):
+        starts = np.minimum(bounds[:-1], p.shape[axis] - 1)
+        sums = np.add.reduceat(sums, starts, axis)
+        empty = np.diff(bounds) == 0
+        if empty.any():
+            sums = np.where(np.expand_dims(~empty, 1 - axis), sums, 0.0)
+    return sums
+
 class RecedingHorizonPlanner(BaselinePolicy):
     """Plans legs ahead on its own belief (module docstring); per-env state in SB3's state."""
 
@@ -464,10 +478,7 @@ class RecedingHorizonPlanner(BaselinePolicy):
         self._coarse = np.zeros(g.shape)
         # a randomised scenario's episode shows its variant's prior: each one's coarse map as
         # the observation shows it, and the prior on the planning cells
-        blocks = [
-            np.add.reduceat(np.add.reduceat(p, setup.block_x[:-1], 0), setup.block_y[:-1], 1)
-            for p in setup.priors
-        ]
+        blocks = [_block_sums(p, setup.block_x, setup.block_y) for p in setup.priors]
         self._variant_maps = np.stack([b.ravel() / b.max() for b in blocks])
         self._belief: Belief | None = None
         # a plan sweeps no farther from the device than this

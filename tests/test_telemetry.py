@@ -190,3 +190,20 @@ def test_a_tiny_study_writes_its_three_files(tmp_path: Path) -> None:
     assert report["rows"][0]["vs_shortest_interval_h"]["greedy"]["value"] == 0.0
     text = (out / "telemetry.md").read_text()
     assert "instead of every 5 min" in text and "$" in text
+
+
+@pytest.mark.parametrize("shape", [(11, 30), (5, 3), (40, 12)])
+def test_the_planners_coarse_blocks_of_a_grid_narrower_than_the_map(shape) -> None:
+    # a short interval with a heading report leaves a cloud a few cells wide
+    from baselines.planner import _block_sums
+    from subsearch_env.envs.scenes import coarse_blocks
+
+    p = np.random.default_rng(0).random(shape)
+    bx, by = coarse_blocks(shape[0], 12), coarse_blocks(shape[1], 12)
+    expected = np.array(
+        [[p[bx[i] : bx[i + 1], by[j] : by[j + 1]].sum() for j in range(12)] for i in range(12)]
+    )
+    assert np.allclose(_block_sums(p, bx, by), expected, rtol=1e-12, atol=0.0)
+    if min(shape) >= 12:  # no empty block: reduceat's own bits, as before
+        old = np.add.reduceat(np.add.reduceat(p, bx[:-1], 0), by[:-1], 1)
+        assert np.array_equal(_block_sums(p, bx, by), old)
