@@ -141,7 +141,24 @@ def telemetry_markdown(report: dict[str, Any]) -> str:
             *(_stat(row["restricted_mean_h"][name]) for name in policies),
         ]  # fmt: skip
         lines.append("| " + " | ".join(cells) + " |")
-    lines += ["", "## What an interval costs", "", *_plain_words(report), "", _hourly_line(report)]
+    shortest = _duration(min(r["interval_s"] for r in report["rows"]))
+    lines += [
+        "", "## What an interval costs", "",
+        f"Each interval against reports every {shortest} (the same report set): the change in "
+        "the restricted mean time to find, hours, and in the search device's money.", "",
+        "| reports | interval | "
+        + " | ".join(f"{name}: h | {name}: $" for name in policies) + " |",
+        "|" + "---|" * (2 + 2 * len(policies)),
+    ]  # fmt: skip
+    for row in report["rows"]:
+        cells = [row["label"], _duration(row["interval_s"])]
+        for name in policies:
+            cells += [
+                _stat(row["vs_shortest_interval_h"][name]),
+                _money(row["vs_shortest_interval_usd"][name]),
+            ]
+        lines.append("| " + " | ".join(cells) + " |")
+    lines += ["", *_plain_words(report), "", _hourly_line(report)]
     if report["skipped"]:
         lines += ["", "Left out (a cell could not be built):"]
         lines += [f"- {s['id']}: {s['error']}" for s in report["skipped"]]

@@ -88,6 +88,7 @@ def test_every_command_is_registered_and_bad_input_is_one_line(
 ) -> None:
     commands = [
         "drift", "devices", "evaluate", "benchmark", "train", "sensitivity", "demo", "scenario",
+        "telemetry",
     ]  # fmt: skip
     assert list(COMMANDS) == commands
     assert "{" + ",".join(commands) + "}" in build_parser().format_usage()
