@@ -47,7 +47,7 @@ from subsearch_env.telemetry import TelemetryConfig, apply_telemetry
 
 from .benchmark import code_version, usable_cores
 from .entries import entry_bound_s, entry_env, found_every_target, restricted_h
-from .policies import PPO_PREFIX, load_policy, policy_names, reads_traits
+from .policies import MODELS, check_model_spec, is_model, load_policy, policy_names, reads_traits
 from .pool import map_in_order
 from .stats import bootstrap, paired_difference
 
@@ -66,7 +66,7 @@ __all__ = [
 SCHEMA = "subsearch-telemetry/1"
 DEFAULT_INTERVALS_S = (60.0, 300.0, 900.0, 1800.0, 3600.0, 10800.0)
 DEFAULT_REPORTS = (("position",), ("position", "depth", "heading"))
-DEFAULT_POLICIES = ("greedy", "planner", "ppo:agents/models/ppo_generalist.zip")
+DEFAULT_POLICIES = ("greedy", "planner", "ppo:generalist")  # the shipped generalist, by name
 # the report errors, as TelemetryConfig and the command line name them
 ERROR_FIELDS = (
     "position_error_m", "depth_error_m", "heading_error_deg", "speed_error_mps",
@@ -116,11 +116,10 @@ class TelemetryStudyConfig(Config):
         if not self.policies:
             raise ConfigError("policies: must name at least one policy")
         for name in self.policies:
-            if name.startswith(PPO_PREFIX):
-                if not name[len(PPO_PREFIX) :].strip():
-                    raise ConfigError(f"policy {name!r}: give the model's path, ppo:PATH")
+            if is_model(name):
+                check_model_spec(name)
             elif name not in BASELINES:
-                allowed = f"{', '.join(BASELINES)} or {PPO_PREFIX}PATH"
+                allowed = f"{', '.join(BASELINES)}, {MODELS}"
                 raise ConfigError(f"policy {name!r}: unknown policy (allowed: {allowed})")
         if len(set(self.policies)) != len(self.policies):
             raise ConfigError(f"policies = {list(self.policies)}: names must not repeat")
@@ -253,11 +252,8 @@ def _cases(config: TelemetryStudyConfig) -> list[_Case]:
 def _check_models(config: TelemetryStudyConfig, case: _Case) -> None:
     """Each model loaded against the first case's spaces before any cell runs."""
     for spec in config.policies:
-        if not spec.startswith(PPO_PREFIX):
+        if not is_model(spec):
             continue
-        path = Path(spec[len(PPO_PREFIX) :].strip())
-        if not path.is_file():
-            raise FileNotFoundError(f"policy {spec!r}: no such model file {str(path)!r}")
         env = entry_env(case.instance, 1, 500, reads_traits(spec))
         load_policy(spec, env)
 
@@ -366,7 +362,7 @@ def run_telemetry_study(
     ]
     # the longest intervals search longest: started first, the workers end together
     order = sorted(range(len(cells)), key=lambda i: -cells[i].interval_s)
-    torch_threads = any(spec.startswith(PPO_PREFIX) for spec in config.policies)
+    torch_threads = any(is_model(spec) for spec in config.policies)
     workers = min(config.workers, len(cells))
     with tqdm(total=len(cells), desc="telemetry", unit="cell", disable=not progress) as bar:
         done = map_in_order(_run_cell, [cells[i] for i in order], workers, bar, torch_threads)
