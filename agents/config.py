@@ -25,6 +25,7 @@ __all__ = [
     "PPOSection",
     "RunSection",
     "TrainConfig",
+    "flat_mapping",
     "load_train_config",
 ]
 
@@ -276,6 +277,17 @@ class TrainConfig(Config):
             f"a rollout of n_envs x n_steps = {p.n_envs * p.n_steps:.3g} decisions",
             self.rollout_bytes(), "lower ppo.n_steps or ppo.n_envs",
         )  # fmt: skip
+
+
+def flat_mapping(mapping: dict[str, Any], prefix: str = "") -> dict[str, Any]:
+    """A nested mapping's leaves by dotted key (``{"ppo": {"gamma": 1}}`` -> ``ppo.gamma``)."""
+    flat: dict[str, Any] = {}
+    for key, value in mapping.items():
+        if isinstance(value, dict):
+            flat.update(flat_mapping(value, f"{prefix}{key}."))
+        else:
+            flat[f"{prefix}{key}"] = value
+    return flat
 
 
 def load_train_config(path: str | Path = DEFAULT_CONFIG) -> TrainConfig:

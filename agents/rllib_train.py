@@ -37,6 +37,7 @@ from typing import Any
 from subsearch_env.atomic import write_text
 from subsearch_env.config import ConfigError, to_mapping
 
+from .config import flat_mapping
 from .rllib_config import RLlibTrainConfig, load_rllib_config
 from .rllib_policy import CHECKPOINT_PREFIX, checkpoints, export_policy, module_config
 
@@ -78,22 +79,12 @@ def _read_meta(path: Path) -> dict[str, Any]:
     return meta
 
 
-def _flat(mapping: dict[str, Any], prefix: str = "") -> dict[str, Any]:
-    flat: dict[str, Any] = {}
-    for key, value in mapping.items():
-        if isinstance(value, dict):
-            flat.update(_flat(value, f"{prefix}{key}."))
-        else:
-            flat[f"{prefix}{key}"] = value
-    return flat
-
-
 def _resume_point(config: RLlibTrainConfig, out_dir: Path) -> tuple[int, Path] | None:
     """The verified newest checkpoint of the run in ``out_dir`` and its iteration."""
     if not (out_dir / "config.yaml").is_file():
         raise ConfigError(f"{out_dir}: no run to resume (no config.yaml); drop --resume")
-    saved = _flat(to_mapping(load_rllib_config(out_dir / "config.yaml")))
-    now = _flat(to_mapping(config))
+    saved = flat_mapping(to_mapping(load_rllib_config(out_dir / "config.yaml")))
+    now = flat_mapping(to_mapping(config))
     changed = [k for k in saved if saved[k] != now[k] and not k.startswith(_RESUMABLE)]
     if changed:
         shown = ", ".join(f"{k}: {saved[k]!r} -> {now[k]!r}" for k in changed)

@@ -77,7 +77,7 @@ from .callbacks import (
     save_atomic,
 )
 from .cells import CellActions, CellGeometry, CellPolicy
-from .config import EnvSection, TrainConfig, load_train_config
+from .config import EnvSection, TrainConfig, flat_mapping, load_train_config
 from .model_files import model_layout, read_meta, verified_checkpoint
 from .pretrain import dagger, decisions_per_round
 
@@ -256,19 +256,9 @@ def _git_commit() -> tuple[str, bool | None]:
     return commit.stdout.strip(), bool(status.stdout.strip()) if status.returncode == 0 else None
 
 
-def _flat(mapping: dict[str, Any], prefix: str = "") -> dict[str, Any]:
-    flat: dict[str, Any] = {}
-    for key, value in mapping.items():
-        if isinstance(value, dict):
-            flat.update(_flat(value, f"{prefix}{key}."))
-        else:
-            flat[f"{prefix}{key}"] = value
-    return flat
-
-
 def _check_resumable(saved: TrainConfig, config: TrainConfig, out_dir: Path) -> None:
     """Refuse a resume whose config changes more than the run's length and its keeping."""
-    before, after = _flat(to_mapping(saved)), _flat(to_mapping(config))
+    before, after = flat_mapping(to_mapping(saved)), flat_mapping(to_mapping(config))
     changed = [k for k in before if before[k] != after[k] and not k.startswith(RESUMABLE_CHANGES)]
     if changed:
         shown = ", ".join(f"{k}: {before[k]!r} -> {after[k]!r}" for k in changed)

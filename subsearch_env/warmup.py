@@ -13,7 +13,7 @@ import os
 import sys
 import threading
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 
 import numpy as np
 from numba.core.dispatcher import Dispatcher
@@ -94,6 +94,20 @@ def _cached_kernels() -> list[Dispatcher]:
     return [k for k in _package_kernels() if hasattr(getattr(k, "_cache", None), "_impl")]
 
 
+def _run_kernels_saying(say: Callable[[], None], timed: bool) -> None:
+    """Run the warm-up's kernels; with ``timed``, ``say`` is called once they take longer
+    than loading them from the cache ever does."""
+    timer = threading.Timer(_SAY_AFTER_S, say)
+    if timed:
+        timer.start()
+    try:
+        _run_kernels()
+    finally:
+        timer.cancel()
+        if timer.is_alive():
+            timer.join()
+
+
 def compile_if_cold() -> float | None:
     """Where numba's cache of the kernels looks empty or stale, compile them now; when that
     takes longer than loading ever does, say so in one stderr line with the time it took.
@@ -115,15 +129,8 @@ def compile_if_cold() -> float | None:
               flush=True)  # fmt: skip
         said.set()
 
-    timer = threading.Timer(_SAY_AFTER_S, say)
     start = time.perf_counter()
-    timer.start()
-    try:
-        _run_kernels()
-    finally:
-        timer.cancel()
-        if timer.is_alive():
-            timer.join()
+    _run_kernels_saying(say, timed=True)
     _warmed = True
     elapsed_s = time.perf_counter() - start
     if not said.is_set():
@@ -148,20 +155,12 @@ def warm_kernels(progress: bool = True) -> float:
 
     # Said at once where the cache is plainly stale, else if loading takes longer than the
     # cache ever does (a kernel whose index is missing compiles without a stale one).
-    timer = threading.Timer(_SAY_AFTER_S, say_compiling)
     kernels = list(_package_kernels())
     compiled_before, _ = _counts(kernels)
-    if progress:
-        if _cache_looks_stale(kernels):
-            say_compiling()
-        else:
-            timer.start()
-    try:
-        _run_kernels()
-    finally:
-        timer.cancel()
-        if timer.is_alive():
-            timer.join()
+    stale = progress and _cache_looks_stale(kernels)
+    if stale:
+        say_compiling()
+    _run_kernels_saying(say_compiling, timed=progress and not stale)
     elapsed_s = time.perf_counter() - start
     if progress:
         compiled, loaded = _counts(list(_package_kernels()))
