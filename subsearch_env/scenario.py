@@ -31,6 +31,7 @@ __all__ = [
     "RandomisationConfig",
     "Scenario",
     "SeaConfig",
+    "SearchConfig",
     "SubmersibleConfig",
     "UncertaintyConfig",
     "Uniform",
@@ -344,6 +345,19 @@ class RandomisationConfig(Config):
 
 
 @dataclass(frozen=True)
+class SearchConfig(Config):
+    """How the lost submersible behaves while it is searched for.
+
+    ``frozen``: at its resting place (the Monte Carlo's) from the search's start. ``drift``:
+    it keeps moving with the drift model during the episode (a neutrally buoyant hull with
+    the deep current, a glide down the slope, a surfaced hull with wind and waves); the cloud
+    it rests in is the same, so both share the Monte Carlo.
+    """
+
+    target_motion: Literal["frozen", "drift"] = "frozen"
+
+
+@dataclass(frozen=True)
 class Scenario(Config):
     """One search scenario: everything the drift model and the search need."""
 
@@ -356,6 +370,7 @@ class Scenario(Config):
     uncertainty: UncertaintyConfig = UncertaintyConfig()
     integration: IntegrationConfig = IntegrationConfig()
     randomisation: RandomisationConfig = RandomisationConfig()
+    search: SearchConfig = SearchConfig()
 
     def validate(self) -> None:
         # Both ends of every distribution must make a valid scenario (names the field).

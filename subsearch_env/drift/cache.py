@@ -35,6 +35,7 @@ from ..atomic import atomic_path
 from ..config import ConfigError
 from ..scenario import Scenario
 from .montecarlo import simulate_drift
+from .paths import TargetPaths, simulate_paths
 from .provenance import kernel_stamp, scenario_digest
 
 __all__ = [
@@ -43,6 +44,7 @@ __all__ = [
     "CloudFile",
     "cache_dir",
     "cached_cloud",
+    "cached_paths",
     "cached_positions",
     "cloud_key",
     "kernel_stamp",
@@ -157,6 +159,52 @@ def cached_positions(
     if path is not None:
         _write(path, key, cloud)
     return cloud
+
+
+def cached_paths(
+    scenario: Scenario, n_particles: int, seed: int, slice_s: float, n_slices: int
+) -> TargetPaths:
+    """``simulate_paths`` of the scenario's cloud (the particles of :func:`cached_cloud`),
+    read-only: read from ``<cache dir>/paths/<key>.npz``, else integrated (and stored)."""
+    key = cloud_key(scenario, n_particles, seed, "paths", float(slice_s), int(n_slices))
+    folder = cache_dir()
+    path = None if folder is None else folder / "paths" / f"{key}.npz"
+    shape = (int(n_slices), int(n_particles), 2)
+    if path is not None:
+        try:
+            with _open_npz(path) as data:
+                if str(data["key"]) != key:
+                    raise ValueError("it records another key")
+                positions, rest_slice = data["positions_m"], data["rest_slice"]
+                if positions.dtype != np.float32 or positions.shape != shape:
+                    raise ValueError(f"positions_m: {positions.dtype} {positions.shape}")
+                if rest_slice.dtype != np.int32 or rest_slice.shape != shape[1:2]:
+                    raise ValueError(f"rest_slice: {rest_slice.dtype} {rest_slice.shape}")
+                if not np.isfinite(positions).all():
+                    raise ValueError("positions_m: non-finite")
+                positions.setflags(write=False)
+                rest_slice.setflags(write=False)
+                return TargetPaths(float(slice_s), positions, rest_slice)
+        except (FileNotFoundError, NotADirectoryError):
+            pass
+        except _READ_ERRORS as exc:
+            warnings.warn(
+                f"path cache {path}: unusable ({exc}); integrating anew", CacheWarning,
+                stacklevel=2,
+            )  # fmt: skip
+    paths = simulate_paths(scenario, n_particles, seed, slice_s, n_slices)
+    if path is not None:
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            with atomic_path(path) as tmp:
+                np.savez(
+                    tmp, key=np.array(key), positions_m=paths.positions_m,
+                    rest_slice=paths.rest_slice,
+                )
+        except OSError as exc:
+            warnings.warn(f"path cache {path.parent}: not written ({exc})", CacheWarning,
+                          stacklevel=2)  # fmt: skip
+    return paths
 
 
 @dataclass(frozen=True, eq=False)

@@ -20,7 +20,7 @@ from .physics import Constants, DriftParams
 from .provenance import kernel_stamp, scenario_digest
 from .step import STATUS_NAMES
 
-__all__ = ["DriftResult", "drift_params", "sample_release", "simulate_drift"]
+__all__ = ["DriftResult", "drift_params", "release_draws", "sample_release", "simulate_drift"]
 
 _CHUNK = 1 << 16  # particles per compiled call: bounds memory and paces the progress bar
 # A particle's arrays: release, forcing, final and the kernel's copy (6 float64 each), the
@@ -186,6 +186,14 @@ def sample_release(
     scenario: Scenario, ocean: Ocean, n: int, rng: np.random.Generator
 ) -> tuple[np.ndarray, np.ndarray]:
     """Initial states (n, 6) at the failure and each particle's forcing draws (n, 6)."""
+    return release_draws(scenario, ocean, n, rng)[:2]
+
+
+def release_draws(
+    scenario: Scenario, ocean: Ocean, n: int, rng: np.random.Generator
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``sample_release``'s draws and each particle's failure time (n,), seconds after the last
+    contact (it cruised that long): the search's clock starts ``time_since_contact_s`` after it."""
     loss, unc = scenario.loss, scenario.uncertainty
     if loss.heading_deg is None:
         heading = rng.uniform(0.0, 2.0 * math.pi, n)
@@ -238,7 +246,7 @@ def sample_release(
             _turn(np.array([1.0, 0.0]), wind_turn, wave_scale),
             _turn(np.array([1.0, 0.0]), current_turn, current_scale),
         ]
-    return state, np.hstack(parts)
+    return state, np.hstack(parts), cruise_s
 
 
 def _check_finite(scenario: Scenario, final: np.ndarray, t_rest: np.ndarray) -> None:

@@ -19,8 +19,9 @@ from ..scenario import Scenario
 
 __all__ = ["kernel_stamp", "scenario_digest"]
 
-# Fields the drift never reads: scenarios that differ only here have the same cloud.
-_UNREAD = ("name", "description", "randomisation")
+# Fields the Monte Carlo never reads: scenarios that differ only here have the same cloud
+# (a drifting target's paths are keyed apart, :mod:`.paths`).
+_UNREAD = ("name", "description", "randomisation", "search")
 _PACKAGE = Path(__file__).resolve().parents[1]
 # Third-party code whose numbers reach the cloud: the RNG, the compiler, the NetCDF reader and
 # the TEOS-10 density.

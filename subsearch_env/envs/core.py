@@ -11,7 +11,9 @@ look visits the particles near the run once rather than once per leg. Then the c
 and the team's reward, and each device's observation. Each episode reads its own scene's row
 of :class:`~.types.EnvParams` (grid, cloud, devices). SubSearch-v0 is E = 1, A = 1; its
 vector env E = N, A = 1; the PettingZoo env A = number of devices. Episodes run in parallel
-threads; nothing here exists twice.
+threads; nothing here exists twice. A moving target (``KernelParams.moving``) is where its
+path is at each leg's midpoint, the belief's particles too (``search.moving``): each leg is
+its own look, and the raster is binned again whenever the clock enters a new slice.
 
 Python calls it through ``run_batch`` (``run_one`` for one episode, without threads) on a
 table of the arrays' addresses and shapes (:func:`buffer_table`), which compiled code views
@@ -31,6 +33,7 @@ from numba import types as nb_types
 from numba.core import cgutils
 from numba.extending import intrinsic
 
+from ..search.moving import bin_raster, look_moving, path_point, slice_at
 from ..search.sensors import SensorKernel, point_pod
 from ..search.update import CHUNK, MAX_POD, cell_mass, update_grid_row, update_particle_row
 from .types import (
@@ -191,6 +194,29 @@ def _look(
         changed[2], changed[3] = min(changed[2], lj0), max(changed[3], lj1)
 
 
+@numba.njit(cache=True, inline="always")
+def _look_drifting(
+    e: int, x0: float, y0: float, x1: float, y1: float, first: bool, sensor: SensorKernel,
+    k: int, f: float, clock: np.ndarray, particle_weights: np.ndarray, mass: np.ndarray,
+    raster: np.ndarray, raster_slice: np.ndarray, grid: np.ndarray, path_xy: np.ndarray,
+    path_order: np.ndarray, path_start: np.ndarray, path_shift: np.ndarray,
+    changed: np.ndarray,
+) -> None:  # fmt: skip
+    """``_look`` for a moving target's belief, its particles at fraction f of slice k."""
+    gx0, gy0, cell_m = grid[Grid.ORIGIN_X_M], grid[Grid.ORIGIN_Y_M], grid[Grid.CELL_M]
+    looked = look_moving(
+        particle_weights[e], mass, e, raster[e], raster_slice[e] == k, path_xy, path_order,
+        path_start, path_shift[k], k, f, gx0, gy0, cell_m, x0, y0, x1, y1, first, sensor,
+    )  # fmt: skip
+    clock[e, Clock.POS] += (1.0 - clock[e, Clock.POS]) * looked
+    if looked > 0.0:
+        reach = sensor.reach_m + path_shift[k]
+        changed[0] = min(changed[0], int(math.floor((min(x0, x1) - reach - gx0) / cell_m)))
+        changed[1] = max(changed[1], int(math.floor((max(x0, x1) + reach - gx0) / cell_m)))
+        changed[2] = min(changed[2], int(math.floor((min(y0, y1) - reach - gy0) / cell_m)))
+        changed[3] = max(changed[3], int(math.floor((max(y0, y1) + reach - gy0) / cell_m)))
+
+
 @numba.njit(cache=True, parallel=True)
 def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
     """One decision interval of every episode, in place; False (nothing done) if a command is
@@ -203,6 +229,7 @@ def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
     on_station = s.on_station
     clock = s.clock
     targets = s.targets
+    target_index = s.target_index
     found = s.found
     found_at_s = s.found_at_s
     key = s.key
@@ -213,6 +240,7 @@ def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
     mass = s.mass
     raster = s.raster
     coarse = s.coarse
+    raster_slice = s.raster_slice
     obs = s.obs
     reward = s.reward
     reward_parts = s.reward_parts
@@ -225,6 +253,10 @@ def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
     index_start = q.index_start
     block_x = q.block_x
     block_y = q.block_y
+    path_xy = q.path_xy
+    path_order = q.path_order
+    path_start = q.path_start
+    path_shift = q.path_shift_m
     n_episodes, n_agents = device.shape[0], device.shape[1]
     for e in range(n_episodes):
         for a in range(n_agents):
@@ -250,6 +282,8 @@ def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
         sc = scene[e]
         agent, grid, horizon_s = agents[sc], grids[sc], budgets[sc, Budget.HORIZON_S]
         scene_points, scene_index = points[sc], index_start[sc]
+        scene_path, scene_order, scene_start = path_xy[sc], path_order[sc], path_start[sc]
+        scene_shift, slice_s = path_shift[sc], budgets[sc, Budget.SLICE_S]
         scratch, changed, run, run_state = scratches[e], changes[e], runs[e], run_states[e]
         changed[0], changed[1], changed[2], changed[3] = n_x, -1, n_y, -1
         run_state[:] = _NO_RUN
@@ -258,6 +292,9 @@ def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
         for leg in range(p.sub_steps):
             dt = min(leg_s, horizon_s - clock[e, Clock.ELAPSED_S])
             now = clock[e, Clock.ELAPSED_S]
+            ks, fs = 0, 0.0  # a moving target's slice at the leg's midpoint
+            if p.moving:
+                ks, fs = slice_at(now + 0.5 * dt, slice_s, scene_path.shape[0])
             for a in range(n_agents):
                 if now >= agent[a, Agent.LEAVES_AT_S]:
                     continue  # spent: back aboard, no longer paid for
@@ -270,7 +307,12 @@ def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
                 first = not on_station[e, a]
                 on_station[e, a] = True
                 sensor = _sensor(agent, a)
-                if not p.particles:
+                if p.moving:  # each leg its own look: the particles move between legs
+                    _look_drifting(e, x0, y0, x1, y1, first, sensor, ks, fs, clock,
+                                   particle_weights, mass, raster, raster_slice, grid,
+                                   scene_path, scene_order, scene_start, scene_shift,
+                                   changed)  # fmt: skip
+                elif not p.particles:
                     _look(e, x0, y0, x1, y1, first, sensor, clock, particle_weights, mass,
                           scene_points, scene_index, raster, grid, p, scratch, changed)  # fmt: skip
                 elif run_state[a] != _NO_RUN and heading == run[a, 4]:
@@ -296,6 +338,9 @@ def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
                 for k in range(targets.shape[1]):
                     if found[e, k]:
                         continue
+                    if p.moving:  # where its path is at the leg's midpoint
+                        tx, ty = path_point(scene_path, ks, fs, target_index[e, k])
+                        targets[e, k, 0], targets[e, k, 1] = tx, ty
                     pod = point_pod(
                         targets[e, k, 0], targets[e, k, 1], x0, y0, dx, dy, dx * dx + dy * dy,
                         sensor, first,
@@ -338,13 +383,19 @@ def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
         reward_parts[e, RewardPart.SHAPING] = shaping
         reward[e] = reward_parts[e, RewardPart.TIME] + reward_parts[e, RewardPart.COST] + shaping
         rescaled = mass[e] > mass0  # the belief was rescaled to sum 1: every cell changed
+        if p.moving:  # predict: the raster follows the particles into the clock's slice
+            k_now = slice_at(clock[e, Clock.ELAPSED_S], slice_s, scene_path.shape[0])[0]
+            if rescaled or k_now != raster_slice[e]:
+                bin_raster(particle_weights[e], scene_order, scene_start, k_now, raster[e])
+                raster_slice[e] = k_now
+                rescaled = True
         if rescaled:
             changed[0], changed[1], changed[2], changed[3] = 0, n_x - 1, 0, n_y - 1
         i0, i1 = max(changed[0], 0), min(changed[1], n_x - 1)
         j0, j1 = max(changed[2], 0), min(changed[3], n_y - 1)
         belief_changed = i0 <= i1 and j0 <= j1
         if belief_changed:
-            if p.particles and rescaled:  # else the updates kept the raster up to date
+            if p.particles and rescaled and not p.moving:  # else the updates kept it up to date
                 _raster_particles(
                     particle_weights, scene_index, p.index_split, raster, e, i0, i1, j0, j1
                 )
@@ -486,7 +537,7 @@ _SPECS = {**array_specs(EnvState), **array_specs(EnvParams)}
 
 
 def buffer_table(state: EnvState, params: EnvParams) -> np.ndarray:
-    """The (fields, 4) int64 table of the arrays' addresses and shapes (padded with 1s), in the
+    """The (fields, 5) int64 table of the arrays' addresses and shapes (padded with 1s), in the
     order of the fields of EnvState then EnvParams, that :func:`run_batch`, :func:`run_one`
     and :func:`reset_rows` take.
 
@@ -494,7 +545,7 @@ def buffer_table(state: EnvState, params: EnvParams) -> np.ndarray:
     Each must be C-contiguous, of its declared dtype and dimensions, which the views assume.
     """
     arrays = (*state, *params)
-    table = np.ones((len(_SPECS), 4), dtype=np.int64)
+    table = np.ones((len(_SPECS), 5), dtype=np.int64)
     for row, array, (name, spec) in zip(table, arrays, _SPECS.items(), strict=True):
         if not (
             isinstance(array, np.ndarray)
@@ -539,7 +590,7 @@ def _compile_views():  # noqa: ANN202
     )
     namespace = {"carray": numba.carray, "pointer": _pointer, "EnvState": EnvState,
                  "EnvParams": EnvParams, **{t.__name__: t for t in
-                 (np.float64, np.float32, np.int64, np.uint64, np.bool_)}}  # fmt: skip
+                 (np.float64, np.float32, np.int64, np.int32, np.uint64, np.bool_)}}  # fmt: skip
     exec(compile(source, __file__, "exec"), namespace)  # noqa: S102 - our own declarations
     return numba.njit(cache=True, inline="always")(namespace["views"])
 
@@ -583,6 +634,10 @@ def reset_rows(table: np.ndarray, p: KernelParams, rows: np.ndarray) -> None:
         s.reward_parts[e] = 0.0
         if p.particles:
             s.particle_weights[e] = q.prior_particles[sc]
+        if p.moving:  # the prior's cells are binned at the start's slice
+            start_s = q.budget[sc, Budget.START_S]
+            s.raster_slice[e] = slice_at(start_s, q.budget[sc, Budget.SLICE_S],
+                                         q.path_xy.shape[1])[0]  # fmt: skip
         s.raster[e] = q.prior_cells[sc]
         s.mass[e] = 1.0
         s.coarse[e] = q.prior_coarse[sc]

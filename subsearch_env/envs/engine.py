@@ -18,6 +18,8 @@ import numpy as np
 from gymnasium import spaces
 
 from ..config import ConfigError
+from ..drift.cache import cached_paths
+from ..drift.paths import TargetPaths, slice_plan
 from ..ocean import build_ocean, load_scenario
 from ..resources import check_bytes
 from ..scenario import Scenario
@@ -41,13 +43,29 @@ from .types import (
     array_specs,
 )
 
-__all__ = ["INFO_KEYS", "SearchEngine"]
+__all__ = ["INFO_KEYS", "SearchEngine", "target_paths"]
 
 # Every env's ``info``, per episode (the fleet env adds the agent's ``device``).
 INFO_KEYS = (
     "elapsed_s", "found", "targets_found", "probability_of_success", "cost_usd",
     "area_swept_m2", "reward_time", "reward_cost", "reward_shaping", "found_at_s",
 )  # fmt: skip
+
+
+def target_paths(
+    scenario: Scenario, config: EnvConfig, n_particles: int, fleet: Sequence[DeviceSpec]
+) -> TargetPaths | None:
+    """The paths of a moving target's cloud (``search.target_motion: drift``) over the search's
+    horizon; None where the target is still (frozen, or every particle at rest for good by the
+    time the fleet's first device is on station)."""
+    if scenario.search.target_motion != "drift":
+        return None
+    ship_depth_m = float(build_ocean(scenario).depth_at(0.0, 0.0))
+    start_s = min(d.deployment_time_s(ship_depth_m) for d in fleet)
+    horizon_s = 3600.0 * config.life_support_h - scenario.loss.time_since_contact_s
+    slice_s, n_slices = slice_plan(max(horizon_s, 1.0), config.decision_interval_s)
+    paths = cached_paths(scenario, n_particles, config.cloud_seed, slice_s, n_slices)
+    return None if paths.static_from(start_s) else paths
 
 
 class SearchEngine:
@@ -108,16 +126,32 @@ class SearchEngine:
             )
         self.belief_config = resolve_kind(config.belief, randomised=len(self.clouds) > 1)
         self.particles = self.belief_config.kind == "particles"
+        paths = None
+        if self.scenario.search.target_motion == "drift":
+            if len(self.clouds) > 1 or self.joint is not None:
+                raise ConfigError(
+                    "search.target_motion = 'drift': needs a fixed scenario (no randomisation) "
+                    "and independent targets"
+                )
+            paths = [
+                target_paths(
+                    self.scenario, config, self.clouds[0].shape[0], self.device_specs
+                )
+            ]
+        covered = self.cloud_xy
+        if paths and paths[0] is not None:  # the grid holds the paths too
+            covered = np.concatenate([covered, paths[0].positions_m.reshape(-1, 2)])
         # One grid over the mixture for every variant: the scenes differ in their priors only.
         self.grid = grid_covering(
-            self.cloud_xy, self.belief_config.cell_m, self.belief_config.margin_m
+            covered, self.belief_config.cell_m, self.belief_config.margin_m
         )
         self.priors = np.stack([histogram(cloud, self.grid) for cloud in self.clouds])
         self._lay_out(
             [
                 Scene(variant, cloud, self.grid, self.device_specs)
                 for variant, cloud in zip(variants, self.clouds, strict=True)
-            ]
+            ],
+            paths,
         )
 
     @classmethod
@@ -145,17 +179,23 @@ class SearchEngine:
         engine.belief_config = resolve_kind(config.belief, randomised=False)
         engine.particles = engine.belief_config.kind == "particles"
         engine.grid = first.grid
-        engine._lay_out(scenes)  # checks that the scenes share the arrays' shapes
+        paths = [
+            target_paths(sc.scenario, config, sc.cloud_xy.shape[0], sc.fleet) for sc in scenes
+        ]
+        engine._lay_out(scenes, paths)  # checks that the scenes share the arrays' shapes
         engine.priors = np.stack([histogram(scene.cloud_xy, scene.grid) for scene in scenes])
         return engine
 
-    def _lay_out(self, scenes: Sequence[Scene]) -> None:
+    def _lay_out(
+        self, scenes: Sequence[Scene], paths: Sequence[TargetPaths | None] | None = None
+    ) -> None:
         """The scene table, the episodes' state, the spaces and the step's table."""
         config, obs_cfg = self.config, self.config.observation
         self.scene_scenarios = tuple(scene.scenario for scene in scenes)  # EnvParams' rows
         self.params, self.scene_deployment_s = build_params(
-            scenes, self.belief_config, obs_cfg.coarse_cells, config.life_support_h
+            scenes, self.belief_config, obs_cfg.coarse_cells, config.life_support_h, paths
         )
+        self.moving = self.params.path_xy.shape[1] > 0
         self.deployment_s = self.scene_deployment_s[0]
         self.start_s = float(self.params.budget[0, Budget.START_S])
         self.half_extent_m = float(self.params.grid[0, Grid.HALF_EXTENT_M])
@@ -174,6 +214,7 @@ class SearchEngine:
             index_split=int(self.belief_config.index_split),
             traits=bool(obs_cfg.device_traits),
             teammate_slots=int(obs_cfg.teammate_slots),
+            moving=bool(self.moving),
         )
         self.layout = ObsLayout.of(
             obs_cfg.coarse_cells, obs_cfg.window_cells, self.n_agents, obs_cfg.device_traits,
@@ -266,10 +307,14 @@ class SearchEngine:
             s.scene[i] = v
             if self.joint is not None:
                 s.targets[i] = self.joint[v][rng.integers(self.joint[v].shape[0])]
-            elif self.n_targets == 1:
-                s.targets[i, 0] = cloud[rng.integers(cloud.shape[0])]
+                s.target_index[i] = -1
             else:
-                s.targets[i] = cloud[rng.choice(cloud.shape[0], self.n_targets, replace=False)]
+                if self.n_targets == 1:
+                    picks = rng.integers(cloud.shape[0], size=1)
+                else:
+                    picks = rng.choice(cloud.shape[0], self.n_targets, replace=False)
+                s.targets[i] = cloud[picks]
+                s.target_index[i] = picks
             s.key[i] = np.uint64(rng.integers(0, 2**63))
         reset_rows(self._table, self.kernel_params, rows)
         return s.obs.copy()

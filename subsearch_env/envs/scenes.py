@@ -5,6 +5,10 @@ prior over it, the clock's limits) with one fleet (each device's constants). An 
 episodes each search one scene, drawn at reset; every scene of an engine shares the grid's
 shape X x Y (the arrays are batch-first), not its origin or cell size, and the particle count
 N of its cloud.
+
+A scene's moving target (``search.target_motion: drift``) brings its particles' paths
+(``drift.paths``) and each slice's index of them (``search.moving``); an engine with one moving
+scene searches all its scenes so, a still one's paths standing still.
 """
 
 from __future__ import annotations
@@ -16,6 +20,7 @@ from typing import NamedTuple
 import numpy as np
 
 from ..config import ConfigError
+from ..drift.paths import TargetPaths
 from ..ocean import build_ocean
 from ..scenario import Scenario
 from ..search.belief import (
@@ -26,6 +31,7 @@ from ..search.belief import (
     rasterise,
 )
 from ..search.devices import DeviceSpec
+from ..search.moving import slice_index
 from .core import fill_coarse
 from .types import Agent, Budget, EnvParams, Grid, allocate
 
@@ -65,13 +71,22 @@ class Scene(NamedTuple):
     fleet: tuple[DeviceSpec, ...]  # A devices
 
 
+def _still(cloud_xy: np.ndarray, slice_s: float) -> TargetPaths:
+    """The paths of a cloud that does not move: two slices, both the resting positions."""
+    positions = np.repeat(cloud_xy[None].astype(np.float32), 2, axis=0)
+    return TargetPaths(slice_s, positions, np.zeros(cloud_xy.shape[0], dtype=np.int32))
+
+
 def build_params(
-    scenes: Sequence[Scene], belief: BeliefConfig, coarse_cells: int, life_support_h: float
-) -> tuple[EnvParams, np.ndarray]:
+    scenes: Sequence[Scene], belief: BeliefConfig, coarse_cells: int, life_support_h: float,
+    paths: Sequence[TargetPaths | None] | None = None,
+) -> tuple[EnvParams, np.ndarray]:  # fmt: skip
     """The scene table of ``scenes`` (all of one grid shape, cloud size and fleet size), and
     each scene's deployment times (S, A).
 
     ``belief.kind`` is ``grid`` or ``particles`` (resolved); a scene's prior is its own cloud.
+    ``paths``: each scene's moving target's paths (particles of its cloud, in order), None for
+    a still one; with any, the belief must be the particles'.
     """
     shapes = {(sc.grid.shape, sc.cloud_xy.shape, len(sc.fleet)) for sc in scenes}
     if len(shapes) != 1:
@@ -80,12 +95,22 @@ def build_params(
             f"got {sorted(shapes)}"
         )
     particles = belief.kind == "particles"
+    moving = paths is not None and any(p is not None for p in paths)
+    if moving and not particles:
+        raise ConfigError(
+            "search.target_motion = 'drift': a moving target needs the particle belief "
+            "(belief.kind: particles, or auto for a fixed scenario)"
+        )
+    if moving:  # a still scene among moving ones stands still on its paths
+        slice_any = next(p.slice_s for p in paths if p is not None)
+        paths = [p or _still(sc.cloud_xy, slice_any) for p, sc in zip(paths, scenes)]
     n_x, n_y = scenes[0].grid.shape
     split = belief.index_split
     sizes = {
         "S": len(scenes), "A": len(scenes[0].fleet), "X": n_x, "Y": n_y, "C": coarse_cells,
         "C1": coarse_cells + 1, "N": scenes[0].cloud_xy.shape[0] if particles else 1,
         "M": n_x * n_y * split * split + 1 if particles else 1,
+        "T": max(p.n_slices for p in paths) if moving else 0, "G": n_x * n_y + 2,
     }  # fmt: skip
     params = allocate(EnvParams, sizes)
     params.block_x[:] = coarse_blocks(n_x, coarse_cells)
@@ -113,7 +138,13 @@ def build_params(
         row[Grid.ORIGIN_X_M], row[Grid.ORIGIN_Y_M] = grid.origin_x_m, grid.origin_y_m
         row[Grid.CELL_M] = grid.cell_m
         row[Grid.HALF_EXTENT_M] = 0.5 * grid.cell_m * max(grid.n_x, grid.n_y)
-        if particles:
+        if moving:
+            _lay_out_paths(params, s, paths[s], grid, start_s)
+            prior = particle_belief(cloud, grid, split, 1)
+            params.points[s] = prior.points_xy
+            params.index_start[s] = prior.index_start
+            params.prior_particles[s] = 1.0 / cloud.shape[0]  # in particle order
+        elif particles:
             prior = particle_belief(cloud, grid, split, 1)
             params.points[s] = prior.points_xy
             params.index_start[s] = prior.index_start
@@ -124,3 +155,26 @@ def build_params(
         fill_coarse(params.prior_cells, params.block_x, params.block_y, s, 0, n_x - 1, 0,
                     n_y - 1, params.prior_coarse)  # fmt: skip
     return params, deployment_s
+
+
+def _lay_out_paths(
+    params: EnvParams, s: int, paths: TargetPaths, grid: GridSpec, start_s: float
+) -> None:
+    """Scene s's paths, their slices' index, and its prior's cells binned at the start's
+    slice; a scene of fewer slices than the table's holds its last one."""
+    k_s, n = paths.n_slices, paths.positions_m.shape[1]
+    if n != params.path_xy.shape[2]:
+        raise ConfigError(f"paths: {n} particles, not the cloud's {params.path_xy.shape[2]}")
+    order, start, shift = slice_index(
+        paths.positions_m, grid.origin_x_m, grid.origin_y_m, grid.cell_m, grid.n_x, grid.n_y
+    )
+    params.path_xy[s, :k_s] = paths.positions_m
+    params.path_xy[s, k_s:] = paths.positions_m[-1]
+    params.path_order[s, :k_s], params.path_order[s, k_s:] = order, order[-1]
+    params.path_start[s, :k_s], params.path_start[s, k_s:] = start, start[-1]
+    params.path_shift_m[s, :k_s], params.path_shift_m[s, k_s:] = shift, 0.0
+    params.budget[s, Budget.SLICE_S] = paths.slice_s
+    n_slices = params.path_xy.shape[1]
+    k0 = min(int(min(max(start_s / paths.slice_s, 0.0), n_slices - 1.0)), n_slices - 2)
+    counts = np.diff(params.path_start[s, k0])[: grid.n_x * grid.n_y]
+    params.prior_cells[s] = (counts / n).reshape(grid.shape)

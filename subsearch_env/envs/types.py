@@ -16,7 +16,8 @@ step is called with, its views in compiled code, allocation and pickling all fol
 declarations (``envs.core``), so no list of buffers is kept by hand anywhere else. Shape
 symbols: E episodes, A devices, K targets, S scenes, N particles of a scene's cloud, X and Y
 cells of the belief grid, C coarse blocks a side, C1 = C + 1, M index cells + 1, D the
-observation's length; a column enum stands for its number of columns.
+observation's length, T time slices of a moving target's paths (0 for still targets), G the
+cells of a slice's index (X Y + 2); a column enum stands for its number of columns.
 """
 
 from __future__ import annotations
@@ -173,6 +174,7 @@ class Budget(IntEnum):
     HORIZON_S = 0  # life support left after the loss: the clock's end
     START_S = 1  # the mission clock when the first device is on station
     INITIAL_COST_USD = 2  # every device's cost until then
+    SLICE_S = 3  # a moving target's time slices (``search.moving``); 0: the targets are still
 
 
 # --- array declarations --------------------------------------------------------------------
@@ -203,7 +205,7 @@ def array(dtype: type, *shape: Any, fill: float = 0.0) -> Any:
     return Annotated[np.ndarray, ArraySpec(dtype, shape, fill)]
 
 
-f8, f4, i8, u8, b1 = np.float64, np.float32, np.int64, np.uint64, np.bool_
+f8, f4, i8, i4, u8, b1 = np.float64, np.float32, np.int64, np.int32, np.uint64, np.bool_
 
 
 class EnvState(NamedTuple):
@@ -213,7 +215,8 @@ class EnvState(NamedTuple):
     device: array(f8, "E", "A", Device)
     on_station: array(b1, "E", "A")  # the device's sensor has looked since deployment
     clock: array(f8, "E", Clock)
-    targets: array(f8, "E", "K", 2)  # the true resting positions (never observed)
+    targets: array(f8, "E", "K", 2)  # the true positions (never observed)
+    target_index: array(i8, "E", "K")  # each target's particle of its scene's cloud; -1: none
     found: array(b1, "E", "K")
     found_at_s: array(f8, "E", "K", fill=np.inf)  # the mission clock of each find
     key: array(u8, "E")  # per-episode key of the detection draws
@@ -224,6 +227,7 @@ class EnvState(NamedTuple):
     mass: array(f8, "E", fill=1.0)  # the belief's total weight Z
     raster: array(f8, "E", "X", "Y")  # cell masses: a grid belief's weights themselves
     coarse: array(f8, "E", "C", "C")  # unnormalised mass of each coarse block
+    raster_slice: array(i8, "E")  # moving targets: the slice the raster's cells are binned at
     obs: array(f4, "E", "A", "D")  # out
     reward: array(f8, "E")  # out: the team's
     reward_parts: array(f8, "E", RewardPart)  # out
@@ -244,6 +248,12 @@ class EnvParams(NamedTuple):
     prior_coarse: array(f8, "S", "C", "C")  # their coarse blocks
     block_x: array(i8, "C1")  # first fine row of each coarse block, then X
     block_y: array(i8, "C1")
+    # moving targets (``search.moving``): each particle's path, in particle order, and each
+    # slice's index of the cells the particles lie in; (S, 0, ...) for still targets
+    path_xy: array(f4, "S", "T", "N", 2)
+    path_order: array(i4, "S", "T", "N")
+    path_start: array(i4, "S", "T", "G")
+    path_shift_m: array(f8, "S", "T")
 
 
 class KernelParams(NamedTuple):
@@ -261,6 +271,7 @@ class KernelParams(NamedTuple):
     index_split: int  # particle belief: index cells per cell axis
     traits: bool  # the observation carries the device's traits (SubSearch-v1)
     teammate_slots: int  # 0: teammates (x, y) each; k: k slots of (x, y, present)
+    moving: bool  # the targets drift on during the episode (``search.moving``)
 
 
 def array_specs(table: type) -> dict[str, ArraySpec]:

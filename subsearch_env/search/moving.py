@@ -1,0 +1,165 @@
+"""The particle belief of a moving target: predict by the shared paths, update by the look.
+
+A drifting target's particles are the Monte Carlo's, each on its own path (``drift.paths``):
+horizontal positions P[k, n] at the search clock's slices t_k = k slice_s, linear between
+them. The paths do not depend on the search, so a scene holds them once for all its episodes;
+an episode keeps only its weights w_n (in particle order) and its mass Z.
+
+- **Predict** is reading the paths at the look's time: a particle is where its path is.
+- **Update** after a missed look is Bayes' rule with each particle's POD at its position then,
+  w_n <- w_n (1 - POD_n), Z <- Z - sum w_n POD_n, the same likelihood (``sensors.point_pod``)
+  the true target's detection draws from, so the belief is exact for the moving target too.
+
+To find the particles a look can reach, each slice k indexes them by the belief cell they lie
+in at t_k (``order[k]``, runs ``start[k, c]``; the last run holds those off the grid), and
+``shift[k]`` bounds how far any moves until t_{k+1}: a look visits the cells within its reach
+plus that shift. The belief's raster (cell masses, for the observation) bins each particle in
+its cell at the slice the raster was last binned at (:func:`bin_raster`), which the env's step
+does again whenever its clock enters a new slice.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from .sensors import SensorKernel, point_pod
+from .update import MAX_POD
+
+__all__ = [
+    "bin_raster",
+    "look_moving",
+    "path_point",
+    "slice_at",
+    "slice_index",
+]
+
+_RENORMALISE_BELOW = 1e-3  # as the frozen update's (``update``)
+_MARGIN_M = 1e-6
+_jit = numba.njit(cache=True, error_model="numpy")
+_inline = numba.njit(cache=True, error_model="numpy", inline="always")
+
+
+@_inline
+def slice_at(t_s: float, slice_s: float, n_slices: int) -> tuple[int, float]:
+    """(k, f): search clock t_s lies at fraction f of slice k's way to slice k + 1."""
+    u = min(max(t_s / slice_s, 0.0), n_slices - 1.0)
+    k = min(int(u), n_slices - 2)
+    return k, u - k
+
+
+@_inline
+def path_point(path_xy: np.ndarray, k: int, f: float, n: int) -> tuple[float, float]:
+    """Particle n's position at fraction f between slices k and k + 1 (float64)."""
+    x0, y0 = float(path_xy[k, n, 0]), float(path_xy[k, n, 1])
+    return (
+        x0 + f * (float(path_xy[k + 1, n, 0]) - x0),
+        y0 + f * (float(path_xy[k + 1, n, 1]) - y0),
+    )
+
+
+def slice_index(
+    path_xy: np.ndarray, origin_x: float, origin_y: float, cell_m: float, n_x: int, n_y: int
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Each slice's index of its particles: (order (K, N) int32, start (K, n_x n_y + 2) int32,
+    shift (K,) metres). Cell c = i n_y + j holds order[k, start[k, c]:start[k, c + 1]];
+    cell n_x n_y the particles off the grid. shift[k] bounds any particle's move along x or y
+    from t_k to t_{k+1} (0 for the last slice)."""
+    n_slices, n = path_xy.shape[0], path_xy.shape[1]
+    off = n_x * n_y
+    order = np.empty((n_slices, n), dtype=np.int32)
+    start = np.empty((n_slices, off + 2), dtype=np.int32)
+    for k in range(n_slices):
+        i = np.floor((path_xy[k, :, 0].astype(np.float64) - origin_x) / cell_m).astype(np.int64)
+        j = np.floor((path_xy[k, :, 1].astype(np.float64) - origin_y) / cell_m).astype(np.int64)
+        cell = np.where((i >= 0) & (i < n_x) & (j >= 0) & (j < n_y), i * n_y + j, off)
+        order[k] = np.argsort(cell, kind="stable")
+        start[k] = np.concatenate(([0], np.cumsum(np.bincount(cell, minlength=off + 1))))
+    shift = np.zeros(n_slices)
+    if n_slices > 1 and n:
+        step = np.abs(np.diff(path_xy.astype(np.float64), axis=0)).max(axis=(1, 2))
+        shift[:-1] = step
+    return order, start, shift
+
+
+@_inline
+def _visit_cell(
+    weights_row: np.ndarray, path_xy: np.ndarray, order: np.ndarray, lo: int, hi: int, k: int,
+    f: float, ax: float, ay: float, dx: float, dy: float, length_sq: float,
+    sensor: SensorKernel, first: bool,
+) -> float:  # fmt: skip
+    """Update particles order[k, lo:hi] for the look; returns the weight found."""
+    found = 0.0
+    for r in range(lo, hi):
+        n = order[k, r]
+        x, y = path_point(path_xy, k, f, n)
+        pod = point_pod(x, y, ax, ay, dx, dy, length_sq, sensor, first)
+        if pod > 0.0:
+            w = weights_row[n]
+            pod = min(pod, MAX_POD)
+            found += w * pod
+            weights_row[n] = w * (1.0 - pod)
+    return found
+
+
+@_inline
+def look_moving(
+    weights_row: np.ndarray, mass: np.ndarray, e: int, raster_row: np.ndarray, track: bool,
+    path_xy: np.ndarray, order: np.ndarray, start: np.ndarray, shift_m: float, k: int,
+    f: float, origin_x: float, origin_y: float, cell_m: float, ax: float, ay: float,
+    bx: float, by: float, first: bool, sensor: SensorKernel,
+) -> float:  # fmt: skip
+    """Bayes' update of episode e's moving belief after a missed look a -> b at fraction f
+    of slice k; returns P(detect on this look | not before) = sum_n p_n POD_n.
+
+    ``track``: the raster is binned at slice k, and its cells are kept up to date.
+    """
+    n_x, n_y = raster_row.shape[0], raster_row.shape[1]
+    reach = sensor.reach_m + shift_m + _MARGIN_M
+    fi0 = math.floor((min(ax, bx) - reach - origin_x) / cell_m)
+    fi1 = math.floor((max(ax, bx) + reach - origin_x) / cell_m)
+    fj0 = math.floor((min(ay, by) - reach - origin_y) / cell_m)
+    fj1 = math.floor((max(ay, by) + reach - origin_y) / cell_m)
+    dx, dy = bx - ax, by - ay
+    length_sq = dx * dx + dy * dy
+    found = 0.0
+    for i in range(max(int(fi0), 0), min(int(fi1), n_x - 1) + 1):
+        for j in range(max(int(fj0), 0), min(int(fj1), n_y - 1) + 1):
+            c = i * n_y + j
+            got = _visit_cell(
+                weights_row, path_xy, order, start[k, c], start[k, c + 1], k, f, ax, ay, dx,
+                dy, length_sq, sensor, first,
+            )  # fmt: skip
+            found += got
+            if track:
+                raster_row[i, j] -= got
+    if fi0 < 0 or fj0 < 0 or fi1 >= n_x or fj1 >= n_y:  # the look reaches off the grid
+        off = n_x * n_y
+        found += _visit_cell(
+            weights_row, path_xy, order, start[k, off], start[k, off + 1], k, f, ax, ay, dx,
+            dy, length_sq, sensor, first,
+        )  # fmt: skip
+    before = mass[e]
+    after = before - found
+    if after < _RENORMALISE_BELOW:
+        weights_row /= weights_row.sum()
+        after = 1.0
+    mass[e] = after
+    return found / before
+
+
+@_jit
+def bin_raster(
+    weights_row: np.ndarray, order: np.ndarray, start: np.ndarray, k: int, raster_row: np.ndarray
+) -> None:
+    """The raster (n_x, n_y) of cell masses with each particle in its cell at slice k."""
+    n_y = raster_row.shape[1]
+    for i in range(raster_row.shape[0]):
+        for j in range(n_y):
+            c = i * n_y + j
+            total = 0.0
+            for r in range(start[k, c], start[k, c + 1]):
+                total += weights_row[order[k, r]]
+            raster_row[i, j] = total
