@@ -4,7 +4,12 @@
   the mission clock: the device's deployment, then the transit at cruise speed to each cell
   (nothing is found before the sensor reaches it), then Stone's allocation of the effort
   (``search.stone``). ``subsearch evaluate`` plots its P(t); the benchmark divides each
-  scenario's restricted mean time by its mean-time bound.
+  scenario's restricted mean time by its mean-time bound. For a moving target
+  (``search.target_motion: drift``) it is :func:`brown_reference` instead.
+- :func:`brown_reference`: Brown's moving-target bound (``search.brown``) on the grid, from the
+  belief's particle paths, exponential detection with the sensor's effective sweep width,
+  effort from the device's earliest reach of any cell a path visits. Like Stone's, it is an
+  optimum over effort allocations that ignores the path: no search can beat it.
 - :func:`fleet_bound_s`: a fleet's lower bound on the restricted mean time to find every
   target (the definition is in :mod:`.benchmark`'s docstring).
 """
@@ -18,11 +23,14 @@ from numpy.typing import NDArray
 
 from baselines import SearchSetup
 from baselines.base import search_setup
+from subsearch_env.search.brown import brown_bound
 from subsearch_env.search.stone import StoneBound, stone_bound
 
-__all__ = ["FLEET_BOUND_STEP_S", "fleet_bound_s", "stone_reference"]
+__all__ = ["FLEET_BOUND_STEP_S", "brown_reference", "fleet_bound_s", "stone_reference"]
 
 FLEET_BOUND_STEP_S = 60.0
+BROWN_HORIZONS = 16  # the evaluation times Brown's bound is optimised for, up to the horizon
+BROWN_PARTICLES = 2000  # paths the bound is computed on: every k-th particle
 
 
 def _cell_distances_m(setup: SearchSetup) -> NDArray[np.float64]:
@@ -41,6 +49,8 @@ def stone_reference(setup: SearchSetup, times_s: NDArray[np.float64]) -> StoneBo
     A randomised scenario's episodes each draw a variant, which the env shows the searcher: the
     bound is then the mean of the variants' bounds (P*, mean time), its transit the earliest.
     """
+    if setup.paths is not None:
+        return brown_reference(setup, times_s)
     sensor = setup.device.sensor
     speed = setup.device.cruise_speed_mps
     clock = np.minimum(times_s, setup.horizon_s)
@@ -64,6 +74,40 @@ def stone_reference(setup: SearchSetup, times_s: NDArray[np.float64]) -> StoneBo
         pos=np.mean([b.pos for b in bounds], axis=0),
         mean_time_lower_bound_s=float(np.mean([b.mean_time_lower_bound_s for b in bounds])),
         transit_s=min(b.transit_s for b in bounds),
+    )
+
+
+def brown_reference(setup: SearchSetup, times_s: NDArray[np.float64]) -> StoneBound:
+    """Brown's bound of the env's moving target and device on the mission clock (module
+    docstring), as a :class:`StoneBound`: POS* at ``times_s`` (interpolated between the
+    horizons it is optimised for, each taking the value of the next: still an upper bound) and
+    the mean-time bound of those horizons' step sum, a lower bound."""
+    paths, g, sensor = setup.paths, setup.grid, setup.device.sensor
+    speed = setup.device.cruise_speed_mps
+    clock = np.minimum(times_s, setup.horizon_s)
+    every = max(1, paths.positions_m.shape[1] // BROWN_PARTICLES)
+    xy = paths.positions_m[:, ::every].astype(np.float64)
+    i = np.floor((xy[..., 0] - g.origin_x_m) / g.cell_m).astype(np.int64)
+    j = np.floor((xy[..., 1] - g.origin_y_m) / g.cell_m).astype(np.int64)
+    inside = (i >= 0) & (i < g.n_x) & (j >= 0) & (j < g.n_y)
+    cells = np.where(inside, i * g.n_y + j, g.n_x * g.n_y)
+    visited = np.zeros(g.n_x * g.n_y + 1, dtype=bool)
+    visited[cells.ravel()] = True
+    gap_m = np.maximum(_cell_distances_m(setup) - sensor.reach_m, 0.0)
+    reach_s = setup.deployment_s + gap_m / speed
+    transit_s = float(reach_s.ravel()[visited[:-1]].min()) if visited[:-1].any() else np.inf
+    horizons = np.linspace(0.0, setup.horizon_s, BROWN_HORIZONS + 1)
+    weights = np.full(cells.shape[1], 1.0 / cells.shape[1])
+    bound = brown_bound(
+        cells, weights, g.n_x * g.n_y, paths.slice_s, g.cell_area_m2, sensor.sweep_width_m,
+        speed, horizons, min(transit_s, setup.horizon_s), tolerance=1e-4, max_sweeps=40,
+    )  # fmt: skip
+    at = np.minimum(np.searchsorted(horizons, clock, side="left"), horizons.size - 1)
+    return StoneBound(
+        times_s=clock,
+        pos=bound.pos[at],
+        mean_time_lower_bound_s=bound.mean_time_lower_bound_s,
+        transit_s=bound.transit_s,
     )
 
 

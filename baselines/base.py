@@ -23,6 +23,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import ndimage
 
 from subsearch_env.config import ConfigError
+from subsearch_env.drift.paths import TargetPaths
 from subsearch_env.envs.engine import SearchEngine
 from subsearch_env.envs.types import Budget, ObsLayout, Own
 from subsearch_env.search.belief import GridSpec
@@ -62,6 +63,8 @@ class SearchSetup:
     # (V, n_x, n_y): each variant's prior when a randomised scenario draws one per episode
     # (and shows it in the observation); ``prior`` is then their mixture. None: just ``prior``.
     variant_priors: NDArray[np.float64] | None = None
+    # a moving target's paths (``drift.paths``; the first scene's): None for a still target
+    paths: TargetPaths | None = None
 
     @property
     def priors(self) -> NDArray[np.float64]:
@@ -178,6 +181,7 @@ def search_setup(env_or_engine: Any, agent: int | None = None) -> SearchSetup:
             engine.layout.coarse_cells, engine.layout.window_cells,
             traits=engine.layout.has_traits,
         ),  # fmt: skip
+        paths=engine.scene_paths[0] if engine.moving else None,
         variant_priors=variant_priors if len(variant_priors) > 1 else None,
     )
 

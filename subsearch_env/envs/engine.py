@@ -196,6 +196,7 @@ class SearchEngine:
             scenes, self.belief_config, obs_cfg.coarse_cells, config.life_support_h, paths
         )
         self.moving = self.params.path_xy.shape[1] > 0
+        self.scene_paths = tuple(paths) if paths is not None else (None,) * len(scenes)
         self.deployment_s = self.scene_deployment_s[0]
         self.start_s = float(self.params.budget[0, Budget.START_S])
         self.half_extent_m = float(self.params.grid[0, Grid.HALF_EXTENT_M])
