@@ -10,7 +10,9 @@ draw is a new version, never an edit. Each suite is drawn by the shipped generat
 - ``val``: 50 single-device instances picked from the first 200 seeds of 100,000..199,999;
 - ``test``: 100 single-device instances picked from the first 400 seeds of 200,000..299,999;
 - ``test-fleet``: 50 fleet instances picked from the first 240 seeds of 300,000..399,999;
-- ``val-fleet``: 24 fleet instances picked from the first 120 seeds of 400,000..499,999.
+- ``val-fleet``: 24 fleet instances picked from the first 120 seeds of 400,000..499,999;
+- ``test-moving``: 20 single-device instances whose targets keep drifting while searched
+  (``drift_probability: 1``), picked from the first 80 seeds of 500,000..599,999.
 
 val (val-fleet) is picked by the same rule as test (test-fleet), with about half its quotas,
 so that choices made on val are made on the test suite's mix of cases.
@@ -23,6 +25,8 @@ Tags (thresholds at the last known position, LKP):
   the continental flanks, where hulls glide on touchdown;
 - ``neutral``: at least half of a 300-particle drift (seed 0) ends at neutral buoyancy;
 - ``long_contact``: time since contact >= 2 h;
+- ``moving`` (test-moving only): at least half of that drift still moves an hour after the
+  search clock's start (neutral hulls drift on; others come to rest later than that);
 - the device (single) or ``devices-N`` and ``targets-K`` (fleet).
 
 The pick: half the suite from each sea. Within a sea, for each quota in turn
@@ -61,6 +65,7 @@ SLOPE_STEP_M = 2500.0
 LONG_CONTACT_S = 7200.0
 NEUTRAL_SHARE = 0.5
 TAG_PARTICLES = 300
+MOVING_AFTER_S = 3600.0
 SEAS = ("ionian", "caribbean")
 
 # (suite, fleet, candidates, size, quotas per sea: tag -> at least, rarest first)
@@ -93,7 +98,14 @@ PLANS = {
         {"neutral+deep": 1, "shallow": 2, "neutral": 2, "slope": 2, "long_contact": 3,
          "deep": 4, "devices-1": 2, "devices-2": 2, "devices-3": 2, "targets-2": 2, "targets-3": 2},
     ),
+    "test-moving": (
+        False,
+        80,
+        20,
+        {"moving": 8, "neutral": 3, "rov": 2, "auv": 2, "sonar": 2},
+    ),
 }  # fmt: skip
+MOVING = {"test-moving"}  # drawn with drift_probability 1: every target keeps drifting
 
 
 @dataclass(frozen=True)
@@ -116,9 +128,15 @@ def tags_of(instance: Instance) -> tuple[str, ...]:
     tags.append("shallow" if seafloor_m < SHALLOW_M else "deep" if seafloor_m >= DEEP_M else "mid")
     if gradient >= SLOPE:
         tags.append("slope")
-    status = simulate_drift(scenario, TAG_PARTICLES, 0).status
+    drift = simulate_drift(scenario, TAG_PARTICLES, 0)
+    status = drift.status
     if np.mean(status == STATUS_NAMES.index("neutral")) >= NEUTRAL_SHARE:
         tags.append("neutral")
+    if scenario.search.target_motion == "drift":
+        late = drift.time_to_rest_s > scenario.loss.time_since_contact_s + MOVING_AFTER_S
+        drifting = (status == STATUS_NAMES.index("neutral")) | late
+        if np.mean(drifting) >= NEUTRAL_SHARE:
+            tags.append("moving")
     if scenario.loss.time_since_contact_s >= LONG_CONTACT_S:
         tags.append("long_contact")
     if env.fleet:
@@ -130,6 +148,8 @@ def tags_of(instance: Instance) -> tuple[str, ...]:
 
 def candidates(name: str, fleet: bool, count: int) -> list[Candidate]:
     config = shipped_generator()
+    if name in MOVING:
+        config = config.replace(drift_probability=1.0)
     seeds = SUITE_SEEDS[name]
     out = []
     for seed in range(seeds.start, seeds.start + count):
@@ -187,6 +207,11 @@ def write_suite(name: str, fleet: bool, chosen: list[Candidate], out: Path) -> P
         f"neutral buoyancy); long_contact (>= {LONG_CONTACT_S / 3600:.0f} h since contact); "
         "the device, or devices-N and targets-K."
     )
+    if name in MOVING:
+        description += (
+            " Every target keeps drifting while it is searched for (search.target_motion: "
+            "drift; the generator's drift_probability 1)."
+        )
     body = {
         "suite": name,
         "version": VERSION,

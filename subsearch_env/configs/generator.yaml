@@ -46,6 +46,7 @@ seafloor_clearance_m: 100.0       # water under the dive, at the ship and the la
 edge_margin_m: 20000.0            # the cruise reach stays this far inside the grid: the drift
                                   # (km of current drift) and the belief grid fit on it
 max_tries: 2000                   # host-ship draws before a sea is declared to have no room
+drift_probability: 0.0            # share of targets that keep drifting while searched (test-moving: 1)
 
 seas:
   # The paper's sea (shipped ETOPO5 36..41N 15..22E, Levitus T/S): an enclosed basin, 3-4 km

@@ -11,6 +11,11 @@ t_k = k ``slice_s`` (k = 0 .. K - 1), float32; between slices it is interpolated
 Particle n failed ``time_since_contact_s - cruise_n`` before the search clock's zero, so its
 slice k lies that much further along its own drift.
 
+Once a hull drifts at rest (neutral or surfaced), or past the Monte Carlo's ``max_time_s``,
+its steps grow on to ``DRIFT_STEP_FACTOR`` x ``dt_s``: the trapezoidal step is stable at any
+length, and what is left to resolve (a slow current, the noise's random walk, a hover's
+vertical swing of many minutes) changes over far longer times.
+
 A particle whose path ends (friction holds it on the seabed, or it leaves the grid) stays
 where it ended, from slice ``rest_slice`` on. A scenario whose particles have all come to rest
 for good by the time the first device looks is searched as a frozen one: nothing moves then.
@@ -34,7 +39,9 @@ from .physics import Constants, forcing_row
 from .step import (
     NO_HISTORY,
     STATUS_LEFT_GRID,
+    STATUS_NEUTRAL,
     STATUS_SEAFLOOR,
+    STATUS_SURFACED,
     STEP_GROWTH,
     advance,
     first_step_s,
@@ -47,6 +54,7 @@ __all__ = ["MAX_SLICES", "TargetPaths", "simulate_paths", "slice_plan"]
 
 MAX_SLICES = 192  # slices a path keeps: 192 x 20,000 particles x 8 bytes is 31 MB
 _BLOCK = 64  # particles a parallel task integrates
+DRIFT_STEP_FACTOR = 4.0
 
 
 def slice_plan(horizon_s: float, interval_s: float) -> tuple[float, int]:
@@ -108,6 +116,7 @@ def _paths_block(
         fp = forcing_row(forcing, n)
         t, step_s, step, history = 0.0, first_step_s(c), 0, NO_HISTORY
         stopped = False
+        longest_s = c.dt_s
         px, py, pt = s[0], s[1], 0.0
         k = 0
         rest_slice[n] = n_slices
@@ -125,7 +134,7 @@ def _paths_block(
                 continue
             px, py, pt = s[0], s[1], t
             dt = step_s
-            step_s = min(step_s * STEP_GROWTH, c.dt_s)
+            step_s = min(step_s * STEP_GROWTH, longest_s)
             status, on_bed, depth, _, history = advance(
                 t, dt, step, s, fp, key, on_bed, depth, depth_m, density, currents, c, history
             )
@@ -133,6 +142,8 @@ def _paths_block(
             step += 1
             # neutral and surfaced hulls drift on; friction or the grid's edge ends a path
             stopped = status == STATUS_SEAFLOOR or status == STATUS_LEFT_GRID
+            if status == STATUS_NEUTRAL or status == STATUS_SURFACED or t >= c.max_time_s:
+                longest_s = DRIFT_STEP_FACTOR * c.dt_s
 
 
 @parallel_jit

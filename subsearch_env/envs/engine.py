@@ -61,8 +61,13 @@ def target_paths(
     if scenario.search.target_motion != "drift":
         return None
     ship_depth_m = float(build_ocean(scenario).depth_at(0.0, 0.0))
-    start_s = min(d.deployment_time_s(ship_depth_m) for d in fleet)
-    horizon_s = 3600.0 * config.life_support_h - scenario.loss.time_since_contact_s
+    deployed_s = [d.deployment_time_s(ship_depth_m) for d in fleet]
+    start_s = min(deployed_s)
+    # the clock ends at life support's end or when every device is spent
+    horizon_s = min(
+        3600.0 * config.life_support_h - scenario.loss.time_since_contact_s,
+        max(t + d.endurance_s for t, d in zip(deployed_s, fleet)),
+    )
     slice_s, n_slices = slice_plan(max(horizon_s, 1.0), config.decision_interval_s)
     paths = cached_paths(scenario, n_particles, config.cloud_seed, slice_s, n_slices)
     return None if paths.static_from(start_s) else paths

@@ -53,6 +53,7 @@ from ..scenario import (
     LossConfig,
     Scenario,
     SeaConfig,
+    SearchConfig,
     SubmersibleConfig,
     Uniform,
     WaveComponent,
@@ -143,6 +144,9 @@ def shipped_generator() -> GeneratorConfig:
     return load_generator("generator")
 
 
+_MOTION_STREAM = 0x6D6F7665  # the target motion's draw: default_rng([seed, _MOTION_STREAM])
+
+
 def generate(config: GeneratorConfig, seed: int, fleet: bool = False) -> Instance:
     """The problem instance of ``seed``: a scenario drawn from ``config`` and its searcher.
 
@@ -177,6 +181,10 @@ def generate(config: GeneratorConfig, seed: int, fleet: bool = False) -> Instanc
         submersible=_draw_hull(config, data.base, surface_kgpm3, rng),
         loss=loss,
     )
+    if config.drift_probability > 0.0:  # its own stream: the seed's other draws stay as they are
+        motion_rng = np.random.default_rng([int(seed), _MOTION_STREAM])
+        if motion_rng.random() < config.drift_probability:
+            scenario = scenario.replace(search=SearchConfig(target_motion="drift"))
     env = _draw_fleet(config, rng) if fleet else InstanceEnv(device=_pick(config.devices, rng))
     with warnings.catch_warnings():  # the paper fit's depth limit: drawn on purpose
         warnings.filterwarnings("ignore", message="paper density fit", category=UserWarning)

@@ -230,6 +230,9 @@ class GeneratorConfig(Config):
     every point the vehicle may have cruised to, and where that reach and the ship stay
     ``edge_margin_m`` inside the grid (room for the drift and the belief grid).
     ``max_tries`` positions are drawn before a sea is declared to have none.
+    ``drift_probability``: the share of scenarios whose target keeps drifting while it is
+    searched for (``search.target_motion: drift``), drawn from a stream of its own, so that
+    the other draws of a seed do not depend on it.
     """
 
     seas: tuple[SeaDraw, ...]
@@ -242,6 +245,7 @@ class GeneratorConfig(Config):
     seafloor_clearance_m: float = bounded(100.0, ge=0.0, le=5000.0)
     edge_margin_m: float = bounded(20000.0, ge=0.0, le=1e6)
     max_tries: int = bounded(2000, ge=1, le=1_000_000)
+    drift_probability: float = bounded(0.0, ge=0.0, le=1.0)
 
     def validate(self) -> None:
         if not self.seas:

@@ -14,9 +14,10 @@ A suite file (``configs/suites/NAME.yaml``, shipped as package data)::
         scenario: {...}        # written out whole: later code defaults cannot change it
         env: {device: auv}
 
-``train`` is not a file: it is the generator itself over seeds from
-:data:`TRAIN_SEEDS_FROM` (``generator.train_instance``). A results table names the suite,
-its version and the code's version.
+``test-moving`` (:data:`MOVING_SUITES`) holds moving targets (``search.target_motion:
+drift``), versioned apart from the others. ``train`` is not a file: it is the generator
+itself over seeds from :data:`TRAIN_SEEDS_FROM` (``generator.train_instance``). A results
+table names the suite, its version and the code's version.
 """
 
 from __future__ import annotations
@@ -32,6 +33,7 @@ from ..scenario import Scenario
 from .instances import Instance, InstanceEnv
 
 __all__ = [
+    "MOVING_SUITES",
     "SUITES",
     "SUITE_SEEDS",
     "TRAIN_SEEDS_FROM",
@@ -42,6 +44,7 @@ __all__ = [
 ]
 
 SUITES = ("val", "test", "test-fleet", "val-fleet")  # the frozen suites shipped with the package
+MOVING_SUITES = ("test-moving",)  # shipped too: moving targets, a benchmark of their own
 TRAIN_SEEDS_FROM = 1_000_000  # the train suite: generator seeds from here up
 # The generator seeds each frozen suite was drawn from (scripts/make_suites.py): disjoint,
 # and all below the train seeds.
@@ -50,6 +53,7 @@ SUITE_SEEDS = {
     "test": range(200_000, 300_000),
     "test-fleet": range(300_000, 400_000),
     "val-fleet": range(400_000, 500_000),
+    "test-moving": range(500_000, 600_000),
 }
 _SUITE_KEYS = {"suite", "version", "fleet", "episode_seed", "description", "entries"}
 _ENTRY_KEYS = {"id", "seed", "tags", "scenario", "env"}
@@ -99,8 +103,9 @@ def suite_path(name_or_path: str | Path) -> Path:
             "suite 'train': is the generator itself (seeds >= "
             f"{TRAIN_SEEDS_FROM:,}), not a file; benchmark on {', '.join(SUITES)}"
         )
-    if str(name_or_path) not in SUITES:
-        raise ConfigError(f"suite {str(name_or_path)!r}: unknown (shipped: {', '.join(SUITES)})")
+    if str(name_or_path) not in SUITES + MOVING_SUITES:
+        shipped = ", ".join(SUITES + MOVING_SUITES)
+        raise ConfigError(f"suite {str(name_or_path)!r}: unknown (shipped: {shipped})")
     return _suites_dir() / f"{name_or_path}.yaml"
 
 
