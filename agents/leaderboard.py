@@ -55,8 +55,9 @@ __all__ = [
 
 SCHEMA = "subsearch-leaderboard/1"
 _BOUND_NOTE = {
-    False: "Bound: Stone's restricted-mean bound of the scenario's prior and device "
-    "(agents/bounds.py): a ratio of 1 would be a search as good as any can be.",
+    False: "Bound: Stone's restricted-mean bound of the scenario's prior and device, Brown's "
+    "for a moving target (agents/bounds.py), each an optimum over effort allocations that "
+    "ignores the searcher's path: a ratio of 1 would be a search as good as any can be.",
     True: "Bound: min(1, K sum_a P*_a(t)) integrated over the horizon, a valid but loose lower "
     "bound for a fleet (agents/benchmark.py): its ratios compare policies, not distances to an "
     "optimum.",

@@ -1,10 +1,14 @@
 """SubSearch-v0 speed: single-env steps/s, vector-env device-steps/s, reset cost, memory.
 
-python benchmarks/bench_env.py [--steps 20000] [--num-envs 1024]
+python benchmarks/bench_env.py [--steps 20000] [--num-envs 1024] [--moving-scenario caribbean]
 
 Also times Gymnasium's CartPole-v1 (unwrapped, random actions) the same way as the single env:
 issue 4 sets its targets on machines where CartPole runs at about 80,000 steps/s, and the
 shared machines change from one day to the next, so each run carries its own yardstick.
+
+Moving targets (``search.target_motion: drift``): the single env and the vector env searching
+on ``--moving-scenario``, and the vector env searching the same scenario frozen, in the same
+run: the single env's rate against CartPole's, the vector env's against its own frozen figure.
 """
 
 from __future__ import annotations
@@ -19,8 +23,10 @@ import gymnasium as gym
 import numpy as np
 
 import subsearch_env  # noqa: F401 - registers the envs
+import subsearch_env as ss
 from subsearch_env.envs import SubSearchEnv, SubSearchVectorEnv
 from subsearch_env.envs.types import Clock
+from subsearch_env.scenario import SearchConfig
 
 
 def _single(env: gym.Env, steps: int, actions: np.ndarray) -> float:
@@ -56,6 +62,7 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=20000)
     parser.add_argument("--num-envs", type=int, default=1024)
     parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--moving-scenario", default="caribbean", help="its targets drift")
     args = parser.parse_args()
     rng = np.random.default_rng(0)
     actions = rng.uniform(-1, 1, (1000, 2)).astype(np.float32)
@@ -84,6 +91,17 @@ def main() -> None:
         start = time.perf_counter()
         venv.reset(seed=1)
         reset_times.append((time.perf_counter() - start) / n)
+    frozen = ss.load_scenario(args.moving_scenario)
+    drifting = frozen.replace(search=SearchConfig(target_motion="drift"))
+    moving_raw = SubSearchEnv(scenario=drifting)
+    assert moving_raw.engine.moving, f"{args.moving_scenario}: its targets do not move"
+    _single(moving_raw, 200, actions)
+    moving_rates = [_single(moving_raw, args.steps, actions) for _ in range(args.repeats)]
+    search_pairs = []  # (frozen, moving) device-steps/s, alternating
+    venvs = [SubSearchVectorEnv(num_envs=n, scenario=s) for s in (frozen, drifting)]
+    for _ in range(args.repeats):
+        search_pairs.append([vector_rate(v, batch_actions, rng, True) for v in venvs])
+    pairs = np.array(search_pairs)
     single_reset = []
     for _ in range(args.repeats):
         start = time.perf_counter()
@@ -100,6 +118,20 @@ def main() -> None:
                 f"vector_env_{n}_device_steps_per_s_median": round(statistics.median(vec_rates)),
                 f"vector_env_{n}_searching_device_steps_per_s_median": round(
                     statistics.median(search_rates)
+                ),
+                "moving_scenario": args.moving_scenario,
+                "moving_single_env_steps_per_s_median": round(statistics.median(moving_rates)),
+                "moving_single_env_over_cartpole": round(
+                    statistics.median(moving_rates) / statistics.median(cartpole_rates), 3
+                ),
+                f"frozen_vector_env_{n}_searching_device_steps_per_s_median": round(
+                    float(np.median(pairs[:, 0]))
+                ),
+                f"moving_vector_env_{n}_searching_device_steps_per_s_median": round(
+                    float(np.median(pairs[:, 1]))
+                ),
+                "moving_vector_searching_over_frozen": round(
+                    float(np.median(pairs[:, 1] / pairs[:, 0])), 3
                 ),
                 "vector_reset_ms_per_env_median": round(1e3 * statistics.median(reset_times), 4),
                 "single_reset_ms_median": round(1e3 * statistics.median(single_reset), 4),

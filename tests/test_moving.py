@@ -128,6 +128,15 @@ def test_predicted_belief_is_calibrated(current_sea) -> None:
         weights = engine.state.particle_weights[~done].sum(axis=1)
         np.testing.assert_allclose(weights / mass, 1.0, atol=1e-9)  # mass stays 1 +- 1e-9
     assert done.all()
+    # the raster, moved cell by cell from slice to slice, is the weights binned afresh
+    g, cells = engine.grid, engine.grid.n_x * engine.grid.n_y
+    for e in range(0, n, 37):
+        xy = engine.params.path_xy[0, engine.state.raster_slice[e]].astype(np.float64)
+        i, j = np.floor((xy - [g.origin_x_m, g.origin_y_m]) / g.cell_m).astype(int).T
+        inside = (i >= 0) & (i < g.n_x) & (j >= 0) & (j < g.n_y)
+        binned = np.bincount((i * g.n_y + j)[inside], engine.state.particle_weights[e, inside],
+                             minlength=cells)  # fmt: skip
+        np.testing.assert_allclose(engine.state.raster[e].ravel(), binned, atol=1e-12)
     assert 20 < found.sum() < n - 20
     print(found.sum(), expected.sum(), np.sqrt(variance.sum()))
     assert abs(found.sum() - expected.sum()) < 2.0 * np.sqrt(variance.sum())

@@ -33,7 +33,7 @@ from numba import types as nb_types
 from numba.core import cgutils
 from numba.extending import intrinsic
 
-from ..search.moving import bin_raster, look_moving, path_point, slice_at
+from ..search.moving import bin_raster, look_moving, move_raster, path_point, slice_at
 from ..search.sensors import SensorKernel, point_pod
 from ..search.update import CHUNK, MAX_POD, cell_mass, update_grid_row, update_particle_row
 from .types import (
@@ -205,16 +205,11 @@ def _look_drifting(
     """``_look`` for a moving target's belief, its particles at fraction f of slice k."""
     gx0, gy0, cell_m = grid[Grid.ORIGIN_X_M], grid[Grid.ORIGIN_Y_M], grid[Grid.CELL_M]
     looked = look_moving(
-        particle_weights[e], mass, e, raster[e], raster_slice[e] == k, path_xy, path_order,
+        particle_weights[e], mass, e, raster[e], raster_slice[e], path_xy, path_order,
         path_start, path_shift[k], k, f, gx0, gy0, cell_m, x0, y0, x1, y1, first, sensor,
+        changed,
     )  # fmt: skip
     clock[e, Clock.POS] += (1.0 - clock[e, Clock.POS]) * looked
-    if looked > 0.0:
-        reach = sensor.reach_m + path_shift[k]
-        changed[0] = min(changed[0], int(math.floor((min(x0, x1) - reach - gx0) / cell_m)))
-        changed[1] = max(changed[1], int(math.floor((max(x0, x1) + reach - gx0) / cell_m)))
-        changed[2] = min(changed[2], int(math.floor((min(y0, y1) - reach - gy0) / cell_m)))
-        changed[3] = max(changed[3], int(math.floor((max(y0, y1) + reach - gy0) / cell_m)))
 
 
 @numba.njit(cache=True, parallel=True)
@@ -257,6 +252,8 @@ def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
     path_order = q.path_order
     path_start = q.path_start
     path_shift = q.path_shift_m
+    mover_starts = q.path_mover_start
+    path_movers = q.path_movers
     n_episodes, n_agents = device.shape[0], device.shape[1]
     for e in range(n_episodes):
         for a in range(n_agents):
@@ -385,10 +382,13 @@ def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
         rescaled = mass[e] > mass0  # the belief was rescaled to sum 1: every cell changed
         if p.moving:  # predict: the raster follows the particles into the clock's slice
             k_now = slice_at(clock[e, Clock.ELAPSED_S], slice_s, scene_path.shape[0])[0]
-            if rescaled or k_now != raster_slice[e]:
+            if not rescaled and k_now == raster_slice[e] + 1:
+                move_raster(particle_weights[e], path_movers[sc], mover_starts[sc],
+                            raster_slice[e], raster[e], changed)  # fmt: skip
+            elif rescaled or k_now != raster_slice[e]:
                 bin_raster(particle_weights[e], scene_order, scene_start, k_now, raster[e])
-                raster_slice[e] = k_now
                 rescaled = True
+            raster_slice[e] = k_now
         if rescaled:
             changed[0], changed[1], changed[2], changed[3] = 0, n_x - 1, 0, n_y - 1
         i0, i1 = max(changed[0], 0), min(changed[1], n_x - 1)

@@ -111,7 +111,14 @@ def build_params(
         "C1": coarse_cells + 1, "N": scenes[0].cloud_xy.shape[0] if particles else 1,
         "M": n_x * n_y * split * split + 1 if particles else 1,
         "T": max(p.n_slices for p in paths) if moving else 0, "G": n_x * n_y + 2,
+        "V": 1,
     }  # fmt: skip
+    indexes = [
+        slice_index(p.positions_m, sc.grid.origin_x_m, sc.grid.origin_y_m, sc.grid.cell_m, n_x,
+                    n_y)
+        for p, sc in zip(paths, scenes)
+    ] if moving else []  # fmt: skip
+    sizes["V"] = max([1] + [len(index[4]) for index in indexes])
     params = allocate(EnvParams, sizes)
     params.block_x[:] = coarse_blocks(n_x, coarse_cells)
     params.block_y[:] = coarse_blocks(n_y, coarse_cells)
@@ -139,7 +146,7 @@ def build_params(
         row[Grid.CELL_M] = grid.cell_m
         row[Grid.HALF_EXTENT_M] = 0.5 * grid.cell_m * max(grid.n_x, grid.n_y)
         if moving:
-            _lay_out_paths(params, s, paths[s], grid, start_s)
+            _lay_out_paths(params, s, paths[s], indexes[s], grid, start_s)
             prior = particle_belief(cloud, grid, split, 1)
             params.points[s] = prior.points_xy
             params.index_start[s] = prior.index_start
@@ -158,16 +165,17 @@ def build_params(
 
 
 def _lay_out_paths(
-    params: EnvParams, s: int, paths: TargetPaths, grid: GridSpec, start_s: float
+    params: EnvParams, s: int, paths: TargetPaths, index: tuple, grid: GridSpec, start_s: float
 ) -> None:
-    """Scene s's paths, their slices' index, and its prior's cells binned at the start's
-    slice; a scene of fewer slices than the table's holds its last one."""
+    """Scene s's paths, their slices' ``index`` (``search.moving.slice_index``), and its
+    prior's cells binned at the start's slice; a scene of fewer slices than the table's holds
+    its last one."""
     k_s, n = paths.n_slices, paths.positions_m.shape[1]
     if n != params.path_xy.shape[2]:
         raise ConfigError(f"paths: {n} particles, not the cloud's {params.path_xy.shape[2]}")
-    order, start, shift = slice_index(
-        paths.positions_m, grid.origin_x_m, grid.origin_y_m, grid.cell_m, grid.n_x, grid.n_y
-    )
+    order, start, shift, mover_start, movers = index
+    params.path_mover_start[s, :k_s], params.path_mover_start[s, k_s:] = mover_start, len(movers)
+    params.path_movers[s, : len(movers)] = movers
     params.path_xy[s, :k_s] = paths.positions_m
     params.path_xy[s, k_s:] = paths.positions_m[-1]
     params.path_order[s, :k_s], params.path_order[s, k_s:] = order, order[-1]

@@ -17,7 +17,8 @@ declarations (``envs.core``), so no list of buffers is kept by hand anywhere els
 symbols: E episodes, A devices, K targets, S scenes, N particles of a scene's cloud, X and Y
 cells of the belief grid, C coarse blocks a side, C1 = C + 1, M index cells + 1, D the
 observation's length, T time slices of a moving target's paths (0 for still targets), G the
-cells of a slice's index (X Y + 2); a column enum stands for its number of columns.
+cells of a slice's index (X Y + 2), V the particles' changes of cell between slices; a column
+enum stands for its number of columns.
 """
 
 from __future__ import annotations
@@ -254,6 +255,8 @@ class EnvParams(NamedTuple):
     path_order: array(i4, "S", "T", "N")
     path_start: array(i4, "S", "T", "G")
     path_shift_m: array(f8, "S", "T")
+    path_mover_start: array(i4, "S", "T")  # the particles changing cells from slice k to k + 1
+    path_movers: array(i4, "S", "V", 3)  # (particle, cell at k, cell at k + 1)
 
 
 class KernelParams(NamedTuple):
