@@ -8,8 +8,9 @@
   (``search.target_motion: drift``) it is :func:`brown_reference` instead.
 - :func:`brown_reference`: Brown's moving-target bound (``search.brown``) on the grid, from the
   belief's particle paths, exponential detection with the sensor's effective sweep width,
-  effort from the device's earliest reach of any cell a path visits. Like Stone's, it is an
-  optimum over effort allocations that ignores the path: no search can beat it.
+  effort in each cell from the device's deployment and transit to it, as Stone's. Like
+  Stone's, it is an optimum over effort allocations that ignores the path: no search can
+  beat it.
 - :func:`fleet_bound_s`: a fleet's lower bound on the restricted mean time to find every
   target (the definition is in :mod:`.benchmark`'s docstring).
 """
@@ -100,7 +101,8 @@ def brown_reference(setup: SearchSetup, times_s: NDArray[np.float64]) -> StoneBo
     weights = np.full(cells.shape[1], 1.0 / cells.shape[1])
     bound = brown_bound(
         cells, weights, g.n_x * g.n_y, paths.slice_s, g.cell_area_m2, sensor.sweep_width_m,
-        speed, horizons, min(transit_s, setup.horizon_s), tolerance=1e-4, max_sweeps=40,
+        speed, horizons, min(transit_s, setup.horizon_s), reach_s=reach_s, tolerance=1e-4,
+        max_sweeps=40,
     )  # fmt: skip
     at = np.minimum(np.searchsorted(horizons, clock, side="left"), horizons.size - 1)
     return StoneBound(

@@ -19,6 +19,11 @@ which is what :func:`brown_bound` returns, an upper bound however few sweeps wer
 Like Stone's bound (``stone``) it is an optimum over effort allocations that ignores the
 searcher's path: effort may jump between cells from one step to the next, so no real path can
 beat it. With a still target it is Stone's exponential bound (``tests/test_moving_bound.py``).
+Reachability: a cell may take effort only once the searcher can be there (``reach_s``, e.g.
+its launch and the run from the host ship): each step's allocation is then over the cells
+reachable by its end, which any path's looks are too, so the bound holds and is tighter than
+one start for every cell. Only the cells some path visits are kept (the rest never hold mass).
+
 The mean time to find is bounded below by sum_i (t_{i+1} - t_i) (1 - POS*(t_{i+1})) over the
 evaluation times: POS* cannot fall, so it is at most its value at the interval's end.
 """
@@ -47,11 +52,11 @@ class BrownBound:
 def waterfill(mass: NDArray[np.float64], budget: float) -> NDArray[np.float64]:
     """Stone's exponential allocation: c_j = max(0, ln(m_j / mu)), sum c_j = budget."""
     out = np.zeros_like(mass)
-    if budget <= 0.0 or not (mass > 0.0).any():
+    held = np.flatnonzero(mass > 0.0)  # only cells holding mass can take effort
+    if budget <= 0.0 or held.size == 0:
         return out
-    order = np.argsort(-mass)
+    order = held[np.argsort(-mass[held])]
     top = mass[order]
-    top = top[top > 0.0]
     logs = np.log(top)
     sums = np.cumsum(logs)
     k = np.arange(1, top.size + 1)
@@ -69,10 +74,12 @@ def _cell_mass(cells: NDArray[np.int64], weights: NDArray[np.float64], n_cells: 
 
 def _optimum(
     cells: NDArray[np.int64], w: NDArray[np.float64], budgets: NDArray[np.float64],
-    n_cells: int, c: NDArray[np.float64], tolerance: float, max_sweeps: int,
+    n_cells: int, open_: NDArray[np.bool_], c: NDArray[np.float64], tolerance: float,
+    max_sweeps: int,
 ) -> tuple[float, NDArray[np.float64], int]:  # fmt: skip
     """Brown's sweeps over steps 0..m-1 from coverage c (m, n_cells + 1; the last column is
-    off the grid, never searched). Returns (an upper bound on POS*, coverage, sweeps)."""
+    off the grid, never searched); open_ (m, n_cells): the cells step k may search. Returns
+    (an upper bound on POS*, coverage, sweeps)."""
     m = cells.shape[0]
     rows = np.arange(m)[:, None]
     survive = np.exp(-c[rows, cells].sum(axis=0))  # each path's chance of being missed
@@ -80,13 +87,14 @@ def _optimum(
     for sweep in range(1, max_sweeps + 1):
         for k in (*range(m), *range(m - 1, -1, -1)):
             others = survive * np.exp(c[k, cells[k]])
-            c[k, :n_cells] = waterfill(_cell_mass(cells[k], w * others, n_cells), budgets[k])
+            mass = _cell_mass(cells[k], w * others, n_cells) * open_[k]
+            c[k, :n_cells] = waterfill(mass, budgets[k])
             survive = others * np.exp(-c[k, cells[k]])
         pos = 1.0 - float(w @ survive)
         # the duality gap: d POS / d c_k(j) is the mass missed so far in cell j at step k
         gap = 0.0
         for k in range(m):
-            grad = _cell_mass(cells[k], w * survive, n_cells)
+            grad = _cell_mass(cells[k], w * survive, n_cells) * open_[k]
             gap += budgets[k] * grad.max(initial=0.0) - float(grad @ c[k, :n_cells])
         bound = min(1.0, pos + max(gap, 0.0))
         if bound - pos <= tolerance:
@@ -105,6 +113,7 @@ def brown_bound(
     times_s: ArrayLike,
     transit_s: float = 0.0,
     *,
+    reach_s: ArrayLike | None = None,
     tolerance: float = 1e-5,
     max_sweeps: int = 200,
 ) -> BrownBound:
@@ -112,7 +121,8 @@ def brown_bound(
 
     ``path_cells`` (K, N): each path's cell (0 .. n_cells - 1; n_cells or more: off the grid,
     where no effort goes) during step k = [k slice_s, (k + 1) slice_s); the last row holds for
-    all later steps. ``weights`` (N,) sum to 1. Effort starts at ``transit_s``.
+    all later steps. ``weights`` (N,) sum to 1. Effort starts at ``transit_s``; ``reach_s``
+    (n_cells,): when each cell can first be searched (None: at ``transit_s``).
     """
     cells = np.asarray(path_cells, dtype=np.int64)
     w = np.asarray(weights, dtype=np.float64)
@@ -124,6 +134,14 @@ def brown_bound(
     if times.ndim != 1 or times.size == 0 or (np.diff(times) < 0.0).any():
         raise ValueError("times_s: must be a non-empty, non-decreasing 1-d array")
     cells = np.where((cells < 0) | (cells >= n_cells), n_cells, cells)
+    reach = np.full(n_cells, float(transit_s))
+    if reach_s is not None:
+        reach = np.maximum(reach, np.asarray(reach_s, dtype=np.float64).ravel())
+    # only the cells a path visits: renumbered 0 .. n_kept - 1, n_kept off the grid
+    kept, inverse = np.unique(cells, return_inverse=True)
+    on_grid = kept[kept < n_cells]
+    n_cells, reach = on_grid.size, reach[on_grid]
+    cells = inverse.reshape(cells.shape)
     rate = sweep_width_m * speed_mps / cell_area_m2  # coverage a second on station
     pos = np.zeros(times.size)
     c = np.zeros((0, n_cells + 1))
@@ -136,9 +154,13 @@ def brown_bound(
         budgets = rate * np.clip(np.minimum(starts + slice_s, t) - np.maximum(starts, transit_s),
                                  0.0, None)  # fmt: skip
         steps = cells[np.minimum(np.arange(m), cells.shape[0] - 1)]
+        open_ = reach[None, :] <= np.minimum(starts + slice_s, t)[:, None]
         warm = np.zeros((m, n_cells + 1))
         warm[: min(m, c.shape[0])] = c[:m]  # the last horizon's optimum: a warm start
-        pos[i], c, taken = _optimum(steps, w, budgets, n_cells, warm, tolerance, max_sweeps)
+        warm[:, :n_cells] *= open_
+        pos[i], c, taken = _optimum(
+            steps, w, budgets, n_cells, open_, warm, tolerance, max_sweeps
+        )
         sweeps += taken
     pos = np.maximum.accumulate(pos)
     widths = np.diff(times, prepend=0.0)
