@@ -30,7 +30,9 @@ from subsearch_env.search.stone import StoneBound, stone_bound
 __all__ = ["FLEET_BOUND_STEP_S", "brown_reference", "fleet_bound_s", "stone_reference"]
 
 FLEET_BOUND_STEP_S = 60.0
-BROWN_HORIZONS = 16  # the evaluation times Brown's bound is optimised for, up to the horizon
+# the times Brown's bound is optimised for: the transit, then BROWN_HORIZONS more up to the
+# horizon, closer together early, where POS* rises fastest and the step sum loses most
+BROWN_HORIZONS = 24
 BROWN_PARTICLES = 2000  # paths the bound is computed on: every k-th particle
 
 
@@ -97,11 +99,13 @@ def brown_reference(setup: SearchSetup, times_s: NDArray[np.float64]) -> StoneBo
     gap_m = np.maximum(_cell_distances_m(setup) - sensor.reach_m, 0.0)
     reach_s = setup.deployment_s + gap_m / speed
     transit_s = float(reach_s.ravel()[visited[:-1]].min()) if visited[:-1].any() else np.inf
-    horizons = np.linspace(0.0, setup.horizon_s, BROWN_HORIZONS + 1)
+    start_s = min(transit_s, setup.horizon_s)
+    spread = (np.arange(1, BROWN_HORIZONS + 1) / BROWN_HORIZONS) ** 2
+    horizons = np.concatenate(([0.0, start_s], start_s + (setup.horizon_s - start_s) * spread))
     weights = np.full(cells.shape[1], 1.0 / cells.shape[1])
     bound = brown_bound(
         cells, weights, g.n_x * g.n_y, paths.slice_s, g.cell_area_m2, sensor.sweep_width_m,
-        speed, horizons, min(transit_s, setup.horizon_s), reach_s=reach_s, tolerance=1e-4,
+        speed, horizons, start_s, reach_s=reach_s, tolerance=1e-4,
         max_sweeps=40,
     )  # fmt: skip
     at = np.minimum(np.searchsorted(horizons, clock, side="left"), horizons.size - 1)

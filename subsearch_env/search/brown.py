@@ -68,34 +68,29 @@ def waterfill(mass: NDArray[np.float64], budget: float) -> NDArray[np.float64]:
     return out
 
 
-def _cell_mass(cells: NDArray[np.int64], weights: NDArray[np.float64], n_cells: int) -> NDArray:
-    return np.bincount(cells, weights=weights, minlength=n_cells + 1)[:n_cells]
-
-
 def _optimum(
-    cells: NDArray[np.int64], w: NDArray[np.float64], budgets: NDArray[np.float64],
-    n_cells: int, open_: NDArray[np.bool_], c: NDArray[np.float64], tolerance: float,
+    local: list[NDArray[np.int64]], w: NDArray[np.float64], budgets: NDArray[np.float64],
+    open_: list[NDArray[np.bool_]], c: list[NDArray[np.float64]], tolerance: float,
     max_sweeps: int,
-) -> tuple[float, NDArray[np.float64], int]:  # fmt: skip
-    """Brown's sweeps over steps 0..m-1 from coverage c (m, n_cells + 1; the last column is
-    off the grid, never searched); open_ (m, n_cells): the cells step k may search. Returns
-    (an upper bound on POS*, coverage, sweeps)."""
-    m = cells.shape[0]
-    rows = np.arange(m)[:, None]
-    survive = np.exp(-c[rows, cells].sum(axis=0))  # each path's chance of being missed
+) -> tuple[float, list[NDArray[np.float64]], int]:  # fmt: skip
+    """Brown's sweeps over steps 0..m-1. Step k's cells are its own (the cells its paths lie
+    in): local[k] (N,) each path's among them, open_[k] those it may search, c[k] their
+    coverage (a warm start, changed in place). Returns (an upper bound on POS*, c, sweeps)."""
+    m = len(local)
+    survive = np.exp(-sum(c[k][local[k]] for k in range(m)))  # each path's chance of a miss
     bound = 1.0
     for sweep in range(1, max_sweeps + 1):
         for k in (*range(m), *range(m - 1, -1, -1)):
-            others = survive * np.exp(c[k, cells[k]])
-            mass = _cell_mass(cells[k], w * others, n_cells) * open_[k]
-            c[k, :n_cells] = waterfill(mass, budgets[k])
-            survive = others * np.exp(-c[k, cells[k]])
+            others = survive * np.exp(c[k][local[k]])
+            mass = np.bincount(local[k], w * others, c[k].size) * open_[k]
+            c[k] = waterfill(mass, budgets[k])
+            survive = others * np.exp(-c[k][local[k]])
         pos = 1.0 - float(w @ survive)
         # the duality gap: d POS / d c_k(j) is the mass missed so far in cell j at step k
         gap = 0.0
         for k in range(m):
-            grad = _cell_mass(cells[k], w * survive, n_cells) * open_[k]
-            gap += budgets[k] * grad.max(initial=0.0) - float(grad @ c[k, :n_cells])
+            grad = np.bincount(local[k], w * survive, c[k].size) * open_[k]
+            gap += budgets[k] * grad.max(initial=0.0) - float(grad @ c[k])
         bound = min(1.0, pos + max(gap, 0.0))
         if bound - pos <= tolerance:
             return bound, c, sweep
@@ -137,14 +132,15 @@ def brown_bound(
     reach = np.full(n_cells, float(transit_s))
     if reach_s is not None:
         reach = np.maximum(reach, np.asarray(reach_s, dtype=np.float64).ravel())
-    # only the cells a path visits: renumbered 0 .. n_kept - 1, n_kept off the grid
-    kept, inverse = np.unique(cells, return_inverse=True)
-    on_grid = kept[kept < n_cells]
-    n_cells, reach = on_grid.size, reach[on_grid]
-    cells = inverse.reshape(cells.shape)
+    # each step's own cells: those its paths lie in (off the grid: never searched)
+    local, held = [], []
+    for row in cells:
+        kept, inverse = np.unique(row, return_inverse=True)
+        local.append(inverse.ravel())
+        held.append(kept)
     rate = sweep_width_m * speed_mps / cell_area_m2  # coverage a second on station
     pos = np.zeros(times.size)
-    c = np.zeros((0, n_cells + 1))
+    c: list[NDArray[np.float64]] = []
     sweeps = 0
     for i, t in enumerate(times):
         m = int(np.ceil(t / slice_s))
@@ -153,13 +149,17 @@ def brown_bound(
         starts = np.arange(m) * slice_s
         budgets = rate * np.clip(np.minimum(starts + slice_s, t) - np.maximum(starts, transit_s),
                                  0.0, None)  # fmt: skip
-        steps = cells[np.minimum(np.arange(m), cells.shape[0] - 1)]
-        open_ = reach[None, :] <= np.minimum(starts + slice_s, t)[:, None]
-        warm = np.zeros((m, n_cells + 1))
-        warm[: min(m, c.shape[0])] = c[:m]  # the last horizon's optimum: a warm start
-        warm[:, :n_cells] *= open_
+        rows = np.minimum(np.arange(m), cells.shape[0] - 1)
+        ends = np.minimum(starts + slice_s, t)
+        open_ = [
+            (held[r] < n_cells) & (reach[np.minimum(held[r], n_cells - 1)] <= end)
+            for r, end in zip(rows, ends)
+        ]
+        # the last horizon's optimum: a warm start
+        warm = [c[k] * open_[k] if k < len(c) else np.zeros(held[r].size)
+                for k, r in enumerate(rows)]  # fmt: skip
         pos[i], c, taken = _optimum(
-            steps, w, budgets, n_cells, open_, warm, tolerance, max_sweeps
+            [local[r] for r in rows], w, budgets, open_, warm, tolerance, max_sweeps
         )
         sweeps += taken
     pos = np.maximum.accumulate(pos)
