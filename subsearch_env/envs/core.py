@@ -200,14 +200,14 @@ def _look_drifting(
     k: int, f: float, clock: np.ndarray, particle_weights: np.ndarray, mass: np.ndarray,
     raster: np.ndarray, raster_slice: np.ndarray, grid: np.ndarray, path_xy: np.ndarray,
     path_order: np.ndarray, path_start: np.ndarray, path_shift: np.ndarray,
-    changed: np.ndarray,
+    cell_shift: np.ndarray, changed: np.ndarray,
 ) -> None:  # fmt: skip
     """``_look`` for a moving target's belief, its particles at fraction f of slice k."""
     gx0, gy0, cell_m = grid[Grid.ORIGIN_X_M], grid[Grid.ORIGIN_Y_M], grid[Grid.CELL_M]
     looked = look_moving(
         particle_weights[e], mass, e, raster[e], raster_slice[e], path_xy, path_order,
-        path_start, path_shift[k], k, f, gx0, gy0, cell_m, x0, y0, x1, y1, first, sensor,
-        changed,
+        path_start, path_shift[k], cell_shift, k, f, gx0, gy0, cell_m, x0, y0, x1, y1, first,
+        sensor, changed,
     )  # fmt: skip
     clock[e, Clock.POS] += (1.0 - clock[e, Clock.POS]) * looked
 
@@ -252,6 +252,7 @@ def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
     path_order = q.path_order
     path_start = q.path_start
     path_shift = q.path_shift_m
+    cell_shifts = q.path_cell_shift_m
     mover_starts = q.path_mover_start
     path_movers = q.path_movers
     n_episodes, n_agents = device.shape[0], device.shape[1]
@@ -308,7 +309,7 @@ def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
                     _look_drifting(e, x0, y0, x1, y1, first, sensor, ks, fs, clock,
                                    particle_weights, mass, raster, raster_slice, grid,
                                    scene_path, scene_order, scene_start, scene_shift,
-                                   changed)  # fmt: skip
+                                   cell_shifts[sc], changed)  # fmt: skip
                 elif not p.particles:
                     _look(e, x0, y0, x1, y1, first, sensor, clock, particle_weights, mass,
                           scene_points, scene_index, raster, grid, p, scratch, changed)  # fmt: skip

@@ -173,7 +173,8 @@ def _lay_out_paths(
     k_s, n = paths.n_slices, paths.positions_m.shape[1]
     if n != params.path_xy.shape[2]:
         raise ConfigError(f"paths: {n} particles, not the cloud's {params.path_xy.shape[2]}")
-    order, start, shift, mover_start, movers = index
+    order, start, shift, mover_start, movers, cell_shift = index
+    params.path_cell_shift_m[s, :k_s], params.path_cell_shift_m[s, k_s:] = cell_shift, 0.0
     params.path_mover_start[s, :k_s], params.path_mover_start[s, k_s:] = mover_start, len(movers)
     params.path_movers[s, : len(movers)] = movers
     params.path_xy[s, :k_s] = paths.positions_m

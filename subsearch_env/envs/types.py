@@ -255,6 +255,7 @@ class EnvParams(NamedTuple):
     path_order: array(i4, "S", "T", "N")
     path_start: array(i4, "S", "T", "G")
     path_shift_m: array(f8, "S", "T")
+    path_cell_shift_m: array(f4, "S", "T", "G")  # the farthest a cell's particles then move
     path_mover_start: array(i4, "S", "T")  # the particles changing cells from slice k to k + 1
     path_movers: array(i4, "S", "V", 3)  # (particle, cell at k, cell at k + 1)
 

@@ -40,6 +40,7 @@ __all__ = [
 
 _RENORMALISE_BELOW = 1e-3  # as the frozen update's (``update``)
 _MARGIN_M = 1e-6
+_DIAGONAL = math.sqrt(2.0)
 _jit = numba.njit(cache=True, error_model="numpy")
 _inline = numba.njit(cache=True, error_model="numpy", inline="always")
 
@@ -70,9 +71,11 @@ def slice_index(
     order[k, start[k, c]:start[k, c + 1]]; cell n_x n_y the particles off the grid. shift[k]
     bounds any particle's move along x or y from t_k to t_{k+1} (0 for the last slice). The
     particles that change cells from slice k to k + 1 are movers[mover_start[k]:mover_start[k +
-    1]], each (particle, cell at k, cell at k + 1)."""
+    1]], each (particle, cell at k, cell at k + 1). cell_shift (K, n_x n_y + 2) float32: the
+    farthest any particle of a cell at slice k moves along x or y until slice k + 1."""
     n_slices, n = path_xy.shape[0], path_xy.shape[1]
     off = n_x * n_y
+    cell_shift = np.zeros((n_slices, off + 2), dtype=np.float32)
     order = np.empty((n_slices, n), dtype=np.int32)
     start = np.empty((n_slices, off + 2), dtype=np.int32)
     mover_start = np.zeros(n_slices, dtype=np.int32)
@@ -87,13 +90,16 @@ def slice_index(
             moved = np.flatnonzero(previous != cell)
             movers.append(np.stack([moved, previous[moved], cell[moved]], axis=1))
             mover_start[k] = mover_start[k - 1] + moved.size
+        if k + 1 < n_slices:  # how far the cell's particles move until the next slice
+            moved_m = np.abs(path_xy[k + 1] - path_xy[k]).max(axis=1)
+            np.maximum.at(cell_shift[k], cell, moved_m)
         previous = cell
     shift = np.zeros(n_slices)
     if n_slices > 1 and n:
         step = np.abs(np.diff(path_xy.astype(np.float64), axis=0)).max(axis=(1, 2))
         shift[:-1] = step
     moves = np.concatenate(movers) if movers else np.zeros((0, 3), dtype=np.int64)
-    return order, start, shift, mover_start, moves.astype(np.int32)
+    return order, start, shift, mover_start, moves.astype(np.int32), cell_shift
 
 
 @_inline
@@ -133,9 +139,10 @@ def _visit_cell(
 @_inline
 def look_moving(
     weights_row: np.ndarray, mass: np.ndarray, e: int, raster_row: np.ndarray, rk: int,
-    path_xy: np.ndarray, order: np.ndarray, start: np.ndarray, shift_m: float, k: int,
-    f: float, origin_x: float, origin_y: float, cell_m: float, ax: float, ay: float,
-    bx: float, by: float, first: bool, sensor: SensorKernel, changed: np.ndarray,
+    path_xy: np.ndarray, order: np.ndarray, start: np.ndarray, shift_m: float,
+    cell_shift: np.ndarray, k: int, f: float, origin_x: float, origin_y: float, cell_m: float,
+    ax: float, ay: float, bx: float, by: float, first: bool, sensor: SensorKernel,
+    changed: np.ndarray,
 ) -> float:  # fmt: skip
     """Bayes' update of episode e's moving belief after a missed look a -> b at fraction f
     of slice k; returns P(detect on this look | not before) = sum_n p_n POD_n. The raster,
@@ -151,9 +158,20 @@ def look_moving(
     dx, dy = bx - ax, by - ay
     length_sq = dx * dx + dy * dy
     found = 0.0
+    half = 0.5 * cell_m
     for i in range(max(int(fi0), 0), min(int(fi1), n_x - 1) + 1):
         for j in range(max(int(fj0), 0), min(int(fj1), n_y - 1) + 1):
             c = i * n_y + j
+            if start[k, c] == start[k, c + 1]:
+                continue
+            # a cell whose particles cannot come within reach: its centre farther from the
+            # look than the reach, half its diagonal and their move
+            rx = origin_x + (i + 0.5) * cell_m - ax
+            ry = origin_y + (j + 0.5) * cell_m - ay
+            t = min(max((rx * dx + ry * dy) / length_sq, 0.0), 1.0) if length_sq > 0.0 else 0.0
+            far = sensor.reach_m + _DIAGONAL * (half + float(cell_shift[k, c])) + _MARGIN_M
+            if (rx - t * dx) ** 2 + (ry - t * dy) ** 2 > far * far:
+                continue
             found += _visit_cell(
                 weights_row, raster_row, path_xy, order, start[k, c], start[k, c + 1], k, f,
                 rk, origin_x, origin_y, cell_m, ax, ay, dx, dy, length_sq, sensor, first,
