@@ -12,8 +12,9 @@ and the team's reward, and each device's observation. Each episode reads its own
 of :class:`~.types.EnvParams` (grid, cloud, devices). SubSearch-v0 is E = 1, A = 1; its
 vector env E = N, A = 1; the PettingZoo env A = number of devices. Episodes run in parallel
 threads; nothing here exists twice. A moving target (``KernelParams.moving``) is where its
-path is at each leg's midpoint, the belief's particles too (``search.moving``): each leg is
-its own look, and the raster is binned again whenever the clock enters a new slice.
+path is at the decision's midpoint through all its legs, the belief's particles too
+(``search.moving``), so a straight run is still one look; the raster follows the particles
+whenever the clock enters a new slice.
 
 Python calls it through ``run_batch`` (``run_one`` for one episode, without threads) on a
 table of the arrays' addresses and shapes (:func:`buffer_table`), which compiled code views
@@ -287,12 +288,12 @@ def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
         run_state[:] = _NO_RUN
         elapsed0, pos0, mass0 = clock[e, Clock.ELAPSED_S], clock[e, Clock.POS], mass[e]
         cost_usd = 0.0
+        ks, fs = 0, 0.0  # a moving target's slice at the decision's midpoint, for all its legs
+        if p.moving:
+            ks, fs = slice_at(elapsed0 + 0.5 * p.interval_s, slice_s, scene_path.shape[0])
         for leg in range(p.sub_steps):
             dt = min(leg_s, horizon_s - clock[e, Clock.ELAPSED_S])
             now = clock[e, Clock.ELAPSED_S]
-            ks, fs = 0, 0.0  # a moving target's slice at the leg's midpoint
-            if p.moving:
-                ks, fs = slice_at(now + 0.5 * dt, slice_s, scene_path.shape[0])
             for a in range(n_agents):
                 if now >= agent[a, Agent.LEAVES_AT_S]:
                     continue  # spent: back aboard, no longer paid for
@@ -305,12 +306,7 @@ def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
                 first = not on_station[e, a]
                 on_station[e, a] = True
                 sensor = _sensor(agent, a)
-                if p.moving:  # each leg its own look: the particles move between legs
-                    _look_drifting(e, x0, y0, x1, y1, first, sensor, ks, fs, clock,
-                                   particle_weights, mass, raster, raster_slice, grid,
-                                   scene_path, scene_order, scene_start, scene_shift,
-                                   cell_shifts[sc], changed)  # fmt: skip
-                elif not p.particles:
+                if not p.particles:
                     _look(e, x0, y0, x1, y1, first, sensor, clock, particle_weights, mass,
                           scene_points, scene_index, raster, grid, p, scratch, changed)  # fmt: skip
                 elif run_state[a] != _NO_RUN and heading == run[a, 4]:
@@ -319,7 +315,13 @@ def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
                     # A straight run's particles are looked at once, when it ends: cutting a
                     # path into legs changes no look (``sensors``), and the targets are tested
                     # leg by leg below, so nothing reads the belief in between.
-                    if run_state[a] != _NO_RUN:
+                    if run_state[a] != _NO_RUN and p.moving:
+                        _look_drifting(e, run[a, 0], run[a, 1], run[a, 2], run[a, 3],
+                                       run_state[a] == _FIRST_RUN, sensor, ks, fs, clock,
+                                       particle_weights, mass, raster, raster_slice, grid,
+                                       scene_path, scene_order, scene_start, scene_shift,
+                                       cell_shifts[sc], changed)  # fmt: skip
+                    elif run_state[a] != _NO_RUN:
                         _look(e, run[a, 0], run[a, 1], run[a, 2], run[a, 3],
                               run_state[a] == _FIRST_RUN, sensor, clock, particle_weights, mass,
                               scene_points, scene_index, raster, grid, p, scratch,
@@ -336,7 +338,7 @@ def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
                 for k in range(targets.shape[1]):
                     if found[e, k]:
                         continue
-                    if p.moving:  # where its path is at the leg's midpoint
+                    if p.moving:  # where its path is at the decision's midpoint
                         tx, ty = path_point(scene_path, ks, fs, target_index[e, k])
                         targets[e, k, 0], targets[e, k, 1] = tx, ty
                     pod = point_pod(
@@ -361,7 +363,13 @@ def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
                 truncated[e] = True
                 break
         for a in range(n_agents):
-            if run_state[a] != _NO_RUN:
+            if run_state[a] != _NO_RUN and p.moving:
+                _look_drifting(e, run[a, 0], run[a, 1], run[a, 2], run[a, 3],
+                               run_state[a] == _FIRST_RUN, _sensor(agent, a), ks, fs, clock,
+                               particle_weights, mass, raster, raster_slice, grid, scene_path,
+                               scene_order, scene_start, scene_shift, cell_shifts[sc],
+                               changed)  # fmt: skip
+            elif run_state[a] != _NO_RUN:
                 _look(e, run[a, 0], run[a, 1], run[a, 2], run[a, 3], run_state[a] == _FIRST_RUN,
                       _sensor(agent, a), clock, particle_weights, mass, scene_points,
                       scene_index, raster, grid, p, scratch, changed)  # fmt: skip

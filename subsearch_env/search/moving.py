@@ -5,7 +5,8 @@ horizontal positions P[k, n] at the search clock's slices t_k = k slice_s, linea
 them. The paths do not depend on the search, so a scene holds them once for all its episodes;
 an episode keeps only its weights w_n (in particle order) and its mass Z.
 
-- **Predict** is reading the paths at the look's time: a particle is where its path is.
+- **Predict** is reading the paths at the look's time (the env's step: the decision's
+  midpoint): a particle is where its path is.
 - **Update** after a missed look is Bayes' rule with each particle's POD at its position then,
   w_n <- w_n (1 - POD_n), Z <- Z - sum w_n POD_n, the same likelihood (``sensors.point_pod``)
   the true target's detection draws from, so the belief is exact for the moving target too.
