@@ -32,6 +32,7 @@ __all__ = [
     "RandomisationConfig",
     "Scenario",
     "SeaConfig",
+    "SearchConfig",
     "SubmersibleConfig",
     "UncertaintyConfig",
     "Uniform",
@@ -400,6 +401,19 @@ class RandomisationConfig(Config):
 
 
 @dataclass(frozen=True)
+class SearchConfig(Config):
+    """How the lost submersible behaves while it is searched for.
+
+    ``frozen``: at its resting place (the Monte Carlo's) from the search's start. ``drift``:
+    it keeps moving with the drift model during the episode (a neutrally buoyant hull with
+    the deep current, a glide down the slope, a surfaced hull with wind and waves); the cloud
+    it rests in is the same, so both share the Monte Carlo.
+    """
+
+    target_motion: Literal["frozen", "drift"] = "frozen"
+
+
+@dataclass(frozen=True)
 class Scenario(Config):
     """One search scenario: everything the drift model and the search need."""
 
@@ -412,6 +426,7 @@ class Scenario(Config):
     uncertainty: UncertaintyConfig = UncertaintyConfig()
     integration: IntegrationConfig = IntegrationConfig()
     randomisation: RandomisationConfig = RandomisationConfig()
+    search: SearchConfig = SearchConfig()
 
     def validate(self) -> None:
         if self.loss.last_known_lat_deg is not None:
