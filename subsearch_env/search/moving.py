@@ -28,7 +28,7 @@ import numba
 import numpy as np
 
 from .sensors import SensorKernel, point_pod
-from .update import MAX_POD
+from .update import MAX_POD, _settle_mass
 
 __all__ = [
     "bin_raster",
@@ -39,7 +39,6 @@ __all__ = [
     "slice_index",
 ]
 
-_RENORMALISE_BELOW = 1e-3  # as the frozen update's (``update``)
 _MARGIN_M = 1e-6
 _DIAGONAL = math.sqrt(2.0)
 _jit = numba.njit(cache=True, error_model="numpy")
@@ -184,13 +183,7 @@ def look_moving(
             weights_row, raster_row, path_xy, order, start[k, off], start[k, off + 1], k, f,
             rk, origin_x, origin_y, cell_m, ax, ay, dx, dy, length_sq, sensor, first, changed,
         )  # fmt: skip
-    before = mass[e]
-    after = before - found
-    if after < _RENORMALISE_BELOW:
-        weights_row /= weights_row.sum()
-        after = 1.0
-    mass[e] = after
-    return found / before
+    return _settle_mass(weights_row, mass, e, found)
 
 
 @_inline
