@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import os
 import platform
 import shutil
@@ -177,7 +178,11 @@ def _figures(result: dict[str, Any], policy_id: str) -> dict[str, float]:
         "train/entropy": learner.get("entropy"),
         "train/approx_kl": learner.get("mean_kl_loss"),
     }
-    return {k: float(v) for k, v in picked.items() if isinstance(v, (int, float))}
+    # an iteration in which no episode ended reports NaN means: nothing to show, not a figure
+    return {
+        k: float(v) for k, v in picked.items()
+        if isinstance(v, (int, float)) and math.isfinite(v)
+    }  # fmt: skip
 
 
 def _write_meta(out_dir: Path, config: RLlibTrainConfig, update: dict[str, Any]) -> None:
