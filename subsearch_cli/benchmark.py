@@ -6,7 +6,7 @@
 
 writes ``leaderboard.json``, ``leaderboard.md`` and ``leaderboard.png`` into ``--out`` and
 prints the leaderboard's table. ``--suite`` takes a shipped suite's name (val, test,
-test-fleet) or a suite file's path; a fleet suite takes fleet policies.
+test-fleet, val-fleet, test-moving) or a suite file's path; a fleet suite takes fleet policies.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from agents.benchmark import LEADERBOARD_FILES, benchmark, usable_cores
 from baselines import BASELINES
 from baselines.multi import MULTI_BASELINES
 from subsearch_env.config import ConfigError
-from subsearch_env.envs.suites import SUITES
+from subsearch_env.envs.suites import MOVING_SUITES, SUITES
 
 from .args import positive_int
 from .evaluate import TRUST_NOTE
@@ -31,7 +31,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     """The options of ``subsearch benchmark``."""
     parser.epilog = TRUST_NOTE
     parser.add_argument(
-        "--suite", default="test", help=f"shipped suite ({', '.join(SUITES)}) or a suite file"
+        "--suite",
+        default="test",
+        help=f"shipped suite ({', '.join(SUITES + MOVING_SUITES)}) or a suite file",
     )
     parser.add_argument(
         "--policy",
