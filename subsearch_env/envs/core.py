@@ -34,9 +34,10 @@ from numba import types as nb_types
 from numba.core import cgutils
 from numba.extending import intrinsic
 
-from ..search.moving import bin_raster, look_moving, move_raster, path_point, slice_at
-from ..search.sensors import SensorKernel, point_pod
-from ..search.update import CHUNK, MAX_POD, cell_mass, update_grid_row, update_particle_row
+from ..search.moving import bin_raster, move_raster, path_point, slice_at
+from ..search.sensors import point_pod
+from ..search.update import CHUNK, MAX_POD, cell_mass
+from .looks import look, look_run, sensor_of
 from .types import (
     POSITION_CLIP,
     TRAIT_CLIP,
@@ -152,67 +153,6 @@ def _leg(
     return x, y, x1, y1, mean_heading
 
 
-@numba.njit(cache=True, inline="always")
-def _sensor(agent: np.ndarray, a: int) -> SensorKernel:
-    return SensorKernel(
-        int(agent[a, Agent.SENSOR_MODEL]), agent[a, Agent.SENSOR_REACH_M],
-        agent[a, Agent.SENSOR_PD], agent[a, Agent.SENSOR_HAZARD_M2],
-    )  # fmt: skip
-
-
-@numba.njit(cache=True, inline="always")
-def _look(
-    e: int, x0: float, y0: float, x1: float, y1: float, first: bool, sensor: SensorKernel,
-    clock: np.ndarray, particle_weights: np.ndarray, mass: np.ndarray, points: np.ndarray,
-    index_start: np.ndarray, raster: np.ndarray, grid: np.ndarray, p: KernelParams,
-    scratch: np.ndarray, changed: np.ndarray,
-) -> None:  # fmt: skip
-    """Bayes' update of episode e's belief after a missed look along (x0, y0) -> (x1, y1), and
-    its probability of success so far; ``changed`` (i0, i1, j0, j1) grows to the cells whose
-    mass the look changed. ``points``, ``index_start`` and ``grid`` are the episode's scene's."""
-    n_x, n_y = raster.shape[1], raster.shape[2]
-    gx0, gy0, cell_m = grid[Grid.ORIGIN_X_M], grid[Grid.ORIGIN_Y_M], grid[Grid.CELL_M]
-    reach = sensor.reach_m
-    # the cells within reach of the look, unclipped
-    li0 = int(math.floor((min(x0, x1) - reach - gx0) / cell_m))
-    li1 = int(math.floor((max(x0, x1) + reach - gx0) / cell_m))
-    lj0 = int(math.floor((min(y0, y1) - reach - gy0) / cell_m))
-    lj1 = int(math.floor((max(y0, y1) + reach - gy0) / cell_m))
-    if li1 < 0 or li0 >= n_x or lj1 < 0 or lj0 >= n_y:
-        return  # off the grid (in transit): the belief has no mass there
-    if p.particles:
-        looked = update_particle_row(
-            particle_weights[e], mass, e, raster[e], points, index_start, p.index_split, gx0,
-            gy0, cell_m, n_y, x0, y0, x1, y1, first, sensor, scratch,
-        )  # fmt: skip
-    else:  # a grid belief's raster is its weights
-        looked = update_grid_row(
-            raster[e], mass, e, gx0, gy0, cell_m, p.subsamples, x0, y0, x1, y1, first, sensor
-        )
-    clock[e, Clock.POS] += (1.0 - clock[e, Clock.POS]) * looked
-    if looked > 0.0:
-        changed[0], changed[1] = min(changed[0], li0), max(changed[1], li1)
-        changed[2], changed[3] = min(changed[2], lj0), max(changed[3], lj1)
-
-
-@numba.njit(cache=True, inline="always")
-def _look_drifting(
-    e: int, x0: float, y0: float, x1: float, y1: float, first: bool, sensor: SensorKernel,
-    k: int, f: float, clock: np.ndarray, particle_weights: np.ndarray, mass: np.ndarray,
-    raster: np.ndarray, raster_slice: np.ndarray, grid: np.ndarray, path_xy: np.ndarray,
-    path_order: np.ndarray, path_start: np.ndarray, path_shift: np.ndarray,
-    cell_shift: np.ndarray, changed: np.ndarray,
-) -> None:  # fmt: skip
-    """``_look`` for a moving target's belief, its particles at fraction f of slice k."""
-    gx0, gy0, cell_m = grid[Grid.ORIGIN_X_M], grid[Grid.ORIGIN_Y_M], grid[Grid.CELL_M]
-    looked = look_moving(
-        particle_weights[e], mass, e, raster[e], raster_slice[e], path_xy, path_order,
-        path_start, path_shift[k], cell_shift, k, f, gx0, gy0, cell_m, x0, y0, x1, y1, first,
-        sensor, changed,
-    )  # fmt: skip
-    clock[e, Clock.POS] += (1.0 - clock[e, Clock.POS]) * looked
-
-
 @numba.njit(cache=True, parallel=True)
 def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
     """One decision interval of every episode, in place; False (nothing done) if a command is
@@ -305,9 +245,9 @@ def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
                 x0, y0, x1, y1, heading = _leg(device, e, a, an, ae, agent, dt)
                 first = not on_station[e, a]
                 on_station[e, a] = True
-                sensor = _sensor(agent, a)
+                sensor = sensor_of(agent, a)
                 if not p.particles:
-                    _look(e, x0, y0, x1, y1, first, sensor, clock, particle_weights, mass,
+                    look(e, x0, y0, x1, y1, first, sensor, clock, particle_weights, mass,
                           scene_points, scene_index, raster, grid, p, scratch, changed)  # fmt: skip
                 elif run_state[a] != _NO_RUN and heading == run[a, 4]:
                     run[a, 2], run[a, 3] = x1, y1  # the straight run goes on
@@ -315,17 +255,12 @@ def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
                     # A straight run's particles are looked at once, when it ends: cutting a
                     # path into legs changes no look (``sensors``), and the targets are tested
                     # leg by leg below, so nothing reads the belief in between.
-                    if run_state[a] != _NO_RUN and p.moving:
-                        _look_drifting(e, run[a, 0], run[a, 1], run[a, 2], run[a, 3],
-                                       run_state[a] == _FIRST_RUN, sensor, ks, fs, clock,
-                                       particle_weights, mass, raster, raster_slice, grid,
-                                       scene_path, scene_order, scene_start, scene_shift,
-                                       cell_shifts[sc], changed)  # fmt: skip
-                    elif run_state[a] != _NO_RUN:
-                        _look(e, run[a, 0], run[a, 1], run[a, 2], run[a, 3],
-                              run_state[a] == _FIRST_RUN, sensor, clock, particle_weights, mass,
-                              scene_points, scene_index, raster, grid, p, scratch,
-                              changed)  # fmt: skip
+                    if run_state[a] != _NO_RUN:
+                        look_run(e, run[a], run_state[a] == _FIRST_RUN, sensor, clock,
+                                  particle_weights, mass, raster, grid, p, scene_points,
+                                  scene_index, scratch, ks, fs, raster_slice, scene_path,
+                                  scene_order, scene_start, scene_shift, cell_shifts[sc],
+                                  changed)  # fmt: skip
                     run[a, 0], run[a, 1], run[a, 2], run[a, 3], run[a, 4] = x0, y0, x1, y1, heading
                     run_state[a] = _FIRST_RUN if first else _RUN
                 swath_m = agent[a, Agent.SWATH_WIDTH_M]
@@ -363,16 +298,11 @@ def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
                 truncated[e] = True
                 break
         for a in range(n_agents):
-            if run_state[a] != _NO_RUN and p.moving:
-                _look_drifting(e, run[a, 0], run[a, 1], run[a, 2], run[a, 3],
-                               run_state[a] == _FIRST_RUN, _sensor(agent, a), ks, fs, clock,
-                               particle_weights, mass, raster, raster_slice, grid, scene_path,
-                               scene_order, scene_start, scene_shift, cell_shifts[sc],
-                               changed)  # fmt: skip
-            elif run_state[a] != _NO_RUN:
-                _look(e, run[a, 0], run[a, 1], run[a, 2], run[a, 3], run_state[a] == _FIRST_RUN,
-                      _sensor(agent, a), clock, particle_weights, mass, scene_points,
-                      scene_index, raster, grid, p, scratch, changed)  # fmt: skip
+            if run_state[a] != _NO_RUN:
+                look_run(e, run[a], run_state[a] == _FIRST_RUN, sensor_of(agent, a), clock,
+                          particle_weights, mass, raster, grid, p, scene_points, scene_index,
+                          scratch, ks, fs, raster_slice, scene_path, scene_order, scene_start,
+                          scene_shift, cell_shifts[sc], changed)  # fmt: skip
         done[e] = terminated[e] or truncated[e]
         steps[e] += 1
         hours = (clock[e, Clock.ELAPSED_S] - elapsed0 + clock[e, Clock.UNBILLED_S]) / 3600.0
