@@ -25,6 +25,7 @@ __all__ = [
     "PPOSection",
     "RunSection",
     "TrainConfig",
+    "check_resumable",
     "flat_mapping",
     "load_train_config",
 ]
@@ -288,6 +289,21 @@ def flat_mapping(mapping: dict[str, Any], prefix: str = "") -> dict[str, Any]:
         else:
             flat[f"{prefix}{key}"] = value
     return flat
+
+
+def check_resumable(
+    saved: Config, config: Config, may_change: tuple[str, ...], allowed: str, out_dir: Path
+) -> None:
+    """Refuse a resume whose config differs from the run's own ``saved`` in a field outside
+    ``may_change`` (dotted prefixes); ``allowed`` says in words what may change."""
+    before, after = flat_mapping(to_mapping(saved)), flat_mapping(to_mapping(config))
+    changed = [k for k in before if before[k] != after[k] and not k.startswith(may_change)]
+    if changed:
+        shown = ", ".join(f"{k}: {before[k]!r} -> {after[k]!r}" for k in changed)
+        raise ConfigError(
+            f"{out_dir}: cannot resume with a different config ({shown}); only {allowed} may "
+            "change"
+        )
 
 
 def load_train_config(path: str | Path = DEFAULT_CONFIG) -> TrainConfig:

@@ -38,7 +38,7 @@ from typing import Any
 from subsearch_env.atomic import write_text
 from subsearch_env.config import ConfigError, to_mapping
 
-from .config import flat_mapping
+from .config import check_resumable
 from .rllib_config import RLlibTrainConfig, load_rllib_config
 from .rllib_policy import CHECKPOINT_PREFIX, checkpoints, export_policy, module_config
 
@@ -84,15 +84,9 @@ def _resume_point(config: RLlibTrainConfig, out_dir: Path) -> tuple[int, Path] |
     """The verified newest checkpoint of the run in ``out_dir`` and its iteration."""
     if not (out_dir / "config.yaml").is_file():
         raise ConfigError(f"{out_dir}: no run to resume (no config.yaml); drop --resume")
-    saved = flat_mapping(to_mapping(load_rllib_config(out_dir / "config.yaml")))
-    now = flat_mapping(to_mapping(config))
-    changed = [k for k in saved if saved[k] != now[k] and not k.startswith(_RESUMABLE)]
-    if changed:
-        shown = ", ".join(f"{k}: {saved[k]!r} -> {now[k]!r}" for k in changed)
-        raise ConfigError(
-            f"{out_dir}: cannot resume with a different config ({shown}); only the iterations, "
-            "the env runners, the learners and the train section may change"
-        )
+    allowed = "the iterations, the env runners, the learners and the train section"
+    saved = load_rllib_config(out_dir / "config.yaml")
+    check_resumable(saved, config, _RESUMABLE, allowed, out_dir)
     found = checkpoints(out_dir)
     if not found:
         raise ConfigError(f"{out_dir}: the run has no checkpoint yet; start it again without "

@@ -77,7 +77,7 @@ from .callbacks import (
     save_atomic,
 )
 from .cells import CellActions, CellGeometry, CellPolicy
-from .config import EnvSection, TrainConfig, flat_mapping, load_train_config
+from .config import EnvSection, TrainConfig, check_resumable, load_train_config
 from .model_files import model_layout, read_meta, verified_checkpoint
 from .pretrain import dagger, decisions_per_round
 
@@ -258,14 +258,8 @@ def _git_commit() -> tuple[str, bool | None]:
 
 def _check_resumable(saved: TrainConfig, config: TrainConfig, out_dir: Path) -> None:
     """Refuse a resume whose config changes more than the run's length and its keeping."""
-    before, after = flat_mapping(to_mapping(saved)), flat_mapping(to_mapping(config))
-    changed = [k for k in before if before[k] != after[k] and not k.startswith(RESUMABLE_CHANGES)]
-    if changed:
-        shown = ", ".join(f"{k}: {before[k]!r} -> {after[k]!r}" for k in changed)
-        raise ConfigError(
-            f"{out_dir}: cannot resume with a different config ({shown}); only "
-            "ppo.total_timesteps and the train section may change"
-        )
+    allowed = "ppo.total_timesteps and the train section"
+    check_resumable(saved, config, RESUMABLE_CHANGES, allowed, out_dir)
 
 
 def _write_meta(out_dir: Path, segment: dict[str, Any], index: int | None = None) -> int:
