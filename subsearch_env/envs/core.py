@@ -231,6 +231,10 @@ def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
         ks, fs = 0, 0.0  # a moving target's slice at the decision's midpoint, for all its legs
         if p.moving:
             ks, fs = slice_at(elapsed0 + 0.5 * p.interval_s, slice_s, scene_path.shape[0])
+            for k in range(targets.shape[1]):  # each target where its path is then
+                if not found[e, k]:
+                    tx, ty = path_point(scene_path, ks, fs, target_index[e, k])
+                    targets[e, k, 0], targets[e, k, 1] = tx, ty
         for leg in range(p.sub_steps):
             dt = min(leg_s, horizon_s - clock[e, Clock.ELAPSED_S])
             now = clock[e, Clock.ELAPSED_S]
@@ -273,9 +277,6 @@ def step_batch(s: EnvState, q: EnvParams, p: KernelParams) -> bool:
                 for k in range(targets.shape[1]):
                     if found[e, k]:
                         continue
-                    if p.moving:  # where its path is at the decision's midpoint
-                        tx, ty = path_point(scene_path, ks, fs, target_index[e, k])
-                        targets[e, k, 0], targets[e, k, 1] = tx, ty
                     pod = point_pod(
                         targets[e, k, 0], targets[e, k, 1], x0, y0, dx, dy, dx * dx + dy * dy,
                         sensor, first,
